@@ -457,6 +457,36 @@ AEROEL_DEF int aeroel_lift_slope(const aeroel_wing *wing, double length, double 
 AEROEL_DEF int aeroel_strip_response(const aeroel_wing *wing, double length,
                                      const aeroel_flow *flow, double k, double out[8]);
 
+/* Exact linear theory of the rigid 2-D airfoil in harmonic motion e^{i k s}
+ * (s = U t / b) in subsonic flow, 0 <= mach < 1, k >= 0: Possio's integral
+ * equation, solved by collocation with the chordwise pressure modes
+ * cot(theta/2), sin(n theta) (spectral convergence; about 1e-9 with the
+ * automatic number of modes). The reference for the finite-state loads and
+ * the loads of the p-k method. mach = 0 gives Theodorsen's closed form, k = 0
+ * the steady Prandtl-Glauert solution.
+ * out = Re, Im of Q = [[C_L,h, C_L,alpha], [C_M,h, C_M,alpha]] in the order
+ * C_L,h, C_L,alpha, C_M,h, C_M,alpha: plunge h in semichords, positive DOWN;
+ * pitch alpha nose up about the axis a semichords aft of mid-chord;
+ * C_L = L / (q 2b), lift up; C_M = M / (q 4b^2), nose up about the axis.
+ * nterms: pressure modes, 0 for automatic (12 + 1.2 k / (1 - M), at most
+ * AEROEL_POSSIO_MAX_TERMS; AEROEL_ERR_RANGE if more would be needed). */
+#define AEROEL_POSSIO_MAX_TERMS 160
+/* Bessel functions of the first and second kind, orders 0 and 1, at x > 0:
+ * out = J0, J1, Y0, Y1 (about 1e-15 absolute). */
+AEROEL_DEF int aeroel_bessel(double x, double out[4]);
+AEROEL_DEF int aeroel_possio(double mach, double k, double a, int nterms, double out[8]);
+/* The same solution as the frequency responses of the four indicial
+ * functions above (their exact counterparts): F = Re, Im of F_c, F_cM, F_cq,
+ * F_cMq, the loads normalised like AEROEL_PHI_* for the inputs alpha e^{iks}
+ * (uniform downwash -U alpha) and Q e^{iks} (downwash -U Q x_le / c). The
+ * finite-state model's response is a0 - sum_i a_i i k / (i k + b_i). */
+AEROEL_DEF int aeroel_possio_indicial(double mach, double k, int nterms, double F[8]);
+/* The kernel of Possio's equation, for checking and teaching:
+ *   w(x) / U = int_{-1}^{1} Dp(xi) / (rho U^2) K(x - xi) dxi,
+ * x, xi in semichords from mid-chord, w the upward velocity, Dp = p_lower -
+ * p_upper; K = Re K[0] + i K[1] at x0 != 0, 0 < mach < 1, k > 0. */
+AEROEL_DEF int aeroel_possio_kernel(double mach, double k, double x0, double K[2]);
+
 /* ==========================================================================
  *  6. AEROELASTIC STATE SPACE  ([P] Eq. 58-62)
  * ========================================================================== */
@@ -1718,6 +1748,416 @@ AEROEL_DEF int aeroel_lift_slope(const aeroel_wing *wing, double length, double 
 #define AEROEL__WAGNER_LAGS 3
 static const double aeroel__wagner_a[AEROEL__WAGNER_LAGS] = {0.1159, 0.3327, 0.0514};
 static const double aeroel__wagner_b[AEROEL__WAGNER_LAGS] = {0.03448, 0.2135, 1.104};
+
+/* -------------------------------------------------------------------------- */
+/*  Exact oscillating airfoil: Possio's equation                               */
+/* -------------------------------------------------------------------------- */
+/* Complex numbers as a two-double struct (C99 and C++ alike). */
+typedef struct aeroel__cx { double re, im; } aeroel__cx;
+static aeroel__cx aeroel__cxv(double re, double im) { aeroel__cx z; z.re = re; z.im = im; return z; }
+static aeroel__cx aeroel__cxadd(aeroel__cx a, aeroel__cx b) { return aeroel__cxv(a.re + b.re, a.im + b.im); }
+static aeroel__cx aeroel__cxsub(aeroel__cx a, aeroel__cx b) { return aeroel__cxv(a.re - b.re, a.im - b.im); }
+static aeroel__cx aeroel__cxs(aeroel__cx a, double s) { return aeroel__cxv(a.re * s, a.im * s); }
+static aeroel__cx aeroel__cxmul(aeroel__cx a, aeroel__cx b)
+{
+    return aeroel__cxv(a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re);
+}
+static aeroel__cx aeroel__cxdiv(aeroel__cx a, aeroel__cx b)
+{
+    double s = fabs(b.re) > fabs(b.im) ? fabs(b.re) : fabs(b.im), br = b.re / s, bi = b.im / s;
+    double d = (br * br + bi * bi) * s;
+    return aeroel__cxv((a.re * br + a.im * bi) / d, (a.im * br - a.re * bi) / d);
+}
+static aeroel__cx aeroel__cxexpi(double t) { return aeroel__cxv(cos(t), sin(t)); }
+
+#define AEROEL__EULER 0.57721566490153286061
+
+/* J0, J1, Y0, Y1 of x > 0, to about 1e-15 absolute:
+ *  x <= 2:  the power series (Abramowitz & Stegun 9.1.10-9.1.11, with
+ *           psi(m + 1) = H_m - gamma, H_m the harmonic numbers);
+ *  x <= 25: Miller's backward recurrence J_{n-1} = (2n/x) J_n - J_{n+1},
+ *           normalised by J0 + 2 sum J_2k = 1 (A&S 9.1.27, 9.1.46), and
+ *           Neumann's series (A&S 9.1.88 and its derivative)
+ *             Y0 = (2/pi) [(ln(x/2) + gamma) J0 - 2 sum_k (-1)^k J_2k / k],
+ *             Y1 = (2/pi) [(ln(x/2) + gamma) J1 - J0 / x
+ *                          + sum_k (-1)^k (J_{2k-1} - J_{2k+1}) / k];
+ *  x > 25:  Hankel's asymptotic expansions (A&S 9.2.5-9.2.10), summed to
+ *           their smallest term (below 1e-19 there). */
+static void aeroel__bessel01(double x, double *j0, double *j1, double *y0, double *y1)
+{
+    double lg = log(0.5 * x) + AEROEL__EULER;
+    if (x <= 2.0) {
+        double h = 0.5 * x, h2 = h * h, t0 = 1.0, t1 = h, hm = 0.0;
+        double sj0 = 1.0, sj1 = h, sy0 = 0.0, sy1 = h;   /* sy1: sum (H_m + H_{m+1}) t1 */
+        int m;
+        for (m = 1; m < 30 && t0 > 1e-18; m++) {
+            double sg = (m & 1) ? -1.0 : 1.0;
+            t0 *= h2 / ((double)m * m);
+            t1 *= h2 / ((double)m * (m + 1));
+            hm += 1.0 / m;
+            sj0 += sg * t0;
+            sj1 += sg * t1;
+            sy0 -= sg * hm * t0;
+            sy1 += sg * (2.0 * hm + 1.0 / (m + 1)) * t1;
+        }
+        *j0 = sj0;
+        *j1 = sj1;
+        *y0 = 2.0 / AEROEL__PI * (lg * sj0 + sy0);
+        *y1 = 2.0 / AEROEL__PI * (lg * sj1 - 1.0 / x - 0.5 * sy1);
+    } else if (x <= 25.0) {
+        int n, nstart = 2 * ((int)(x + 30.0 + 4.0 * sqrt(x)) / 2);
+        double jp = 0.0, jc = 1e-300, norm = 0.0, s0 = 0.0, s1 = 0.0, jone = 0.0;
+        for (n = nstart; n >= 1; n--) {         /* jc = J_n, jp = J_{n+1} */
+            double jn = 2.0 * n / x * jc - jp;
+            if (n % 2 == 0) {
+                norm += 2.0 * jc;
+                s0 += ((n / 2) & 1 ? -1.0 : 1.0) * jc / (n / 2);
+            } else {                             /* J_{2k-1}, k = (n+1)/2; J_{2k+1}, k = (n-1)/2 */
+                s1 += (((n + 1) / 2) & 1 ? -1.0 : 1.0) * jc / ((n + 1) / 2);
+                if (n > 1) s1 -= (((n - 1) / 2) & 1 ? -1.0 : 1.0) * jc / ((n - 1) / 2);
+                else jone = jc;
+            }
+            jp = jc;
+            jc = jn;
+            if (fabs(jc) > 1e250) {
+                jc *= 1e-250; jp *= 1e-250; norm *= 1e-250; s0 *= 1e-250; s1 *= 1e-250;
+            }
+        }
+        norm += jc;
+        *j0 = jc / norm;
+        *j1 = jone / norm;
+        *y0 = 2.0 / AEROEL__PI * (lg * *j0 - 2.0 * s0 / norm);
+        *y1 = 2.0 / AEROEL__PI * (lg * *j1 - *j0 / x + s1 / norm);
+    } else {
+        double p[2] = {1.0, 1.0}, q[2], t8 = 8.0 * x, f = sqrt(2.0 / (AEROEL__PI * x));
+        int nu;
+        for (nu = 0; nu < 2; nu++) {
+            double mu = 4.0 * nu * nu, term = (mu - 1.0) / t8, last = fabs(term);
+            int m;
+            q[nu] = term;
+            for (m = 2; m < 60 && last > 1e-19; m++) {
+                double nt = term * (mu - (2.0 * m - 1.0) * (2.0 * m - 1.0)) / (m * t8);
+                if (fabs(nt) >= last) break;
+                last = fabs(nt);
+                term = nt;
+                if (m & 1) q[nu] += ((m / 2) & 1) ? -term : term;
+                else p[nu] += ((m / 2) & 1) ? -term : term;
+            }
+        }
+        {
+            double c0 = cos(x - 0.25 * AEROEL__PI), s0 = sin(x - 0.25 * AEROEL__PI);
+            *j0 = f * (p[0] * c0 - q[0] * s0);
+            *y0 = f * (p[0] * s0 + q[0] * c0);
+            *j1 = f * (p[1] * s0 + q[1] * c0);   /* cos(x - 3 pi/4) = s0, sin = -c0 */
+            *y1 = f * (q[1] * s0 - p[1] * c0);
+        }
+    }
+}
+
+AEROEL_DEF int aeroel_bessel(double x, double out[4])
+{
+    if (!out) return AEROEL_ERR_NULL;
+    if (!aeroel__finite(x)) return AEROEL_ERR_NONFINITE;
+    if (!(x > 0.0)) return AEROEL_ERR_RANGE;
+    aeroel__bessel01(x, out, out + 1, out + 2, out + 3);
+    return AEROEL_OK;
+}
+
+/* Hankel functions of the second kind H0^(2), H1^(2) = J - i Y at z > 0 */
+static void aeroel__hankel2(double z, aeroel__cx *h0, aeroel__cx *h1)
+{
+    double j0, j1, y0, y1;
+    aeroel__bessel01(z, &j0, &j1, &y0, &y1);
+    *h0 = aeroel__cxv(j0, -y0);
+    *h1 = aeroel__cxv(j1, -y1);
+}
+
+/* Possio's kernel (derived for aeroel; tests/test_possio.c checks it against
+ * an independent evaluation of its Fourier integral). Semichord units,
+ * e^{iks}; the pressure of the convected wave equation
+ * M^2 (ik + d/dx)^2 p = p_xx + p_zz, its Fourier transform in x solved for
+ * a lifting line and the downwash from (ik + d/dx) w = -p_z give
+ *   K(x0) = (i / 4 pi) int g(alpha) / (k + alpha) e^{i alpha x0} d alpha,
+ *   g^2 = alpha^2 - M^2 (alpha + k)^2 (the outgoing branch),
+ * whose inverse transform is, with beta^2 = 1 - M^2,
+ *   K = (beta^2/2) G' - (i k (1 + M^2)/2) G - (k^2/2) T,
+ *   G(x) = -(i / (2 beta)) e^{i k M^2 x / beta^2} H0^(2)(k M |x| / beta^2),
+ *   T(x0) = int_{-inf}^{x0} e^{-ik(x0 - l)} G(l) dl
+ *         = e^{-ikx0} [-i Lm / (pi k) - (i beta / (2k)) S(k x0 / beta^2)],
+ *   Lm = ln((1 + beta) / M),  S(X) = int_0^X e^{it} H0^(2)(M |t|) dt.
+ * (The constant uses int_0^inf Y0(Mt) sin t dt = -(2/pi) Lm / beta and
+ * int_0^inf J0(Mt) sin t dt = 1 / beta.) K ~ -beta / (2 pi x0) + O(ln|x0|)
+ * as x0 -> 0; steady flow, K = -beta / (2 pi x0), is Prandtl-Glauert. */
+typedef struct aeroel__possio {
+    double mach, k, beta, ac, mu, lm, sc;   /* ac = k M^2/beta^2, mu = k M/beta^2, sc = k/beta^2 */
+} aeroel__possio;
+
+static void aeroel__possio_setup(aeroel__possio *p, double mach, double k)
+{
+    p->mach = mach;
+    p->k = k;
+    p->beta = sqrt(1.0 - mach * mach);
+    p->ac = k * mach * mach / (p->beta * p->beta);
+    p->mu = k * mach / (p->beta * p->beta);
+    p->lm = log((1.0 + p->beta) / mach);
+    p->sc = k / (p->beta * p->beta);
+}
+
+/* int e^{it} H0^(2)(M|t|) dt over [ta, tb] (one sign, |ta| < |tb|), by
+ * 6-point Gauss in ln|t| on pieces of length <= 0.5 (smooth through the
+ * logarithm of H0 near t = 0); ta = 0 is handled with t = tb v^4. */
+static aeroel__cx aeroel__possio_sint(double mach, double ta, double tb)
+{
+    static const double gx[6] = {-0.93246951420315203, -0.66120938646626451, -0.23861918608319691,
+                                 0.23861918608319691, 0.66120938646626451, 0.93246951420315203};
+    static const double gw[6] = {0.17132449237917035, 0.36076157304813861, 0.46791393457269104,
+                                 0.46791393457269104, 0.36076157304813861, 0.17132449237917035};
+    aeroel__cx sum = aeroel__cxv(0.0, 0.0), h0, h1;
+    double sg = tb < 0.0 ? -1.0 : 1.0;
+    int m, p, g;
+    if (ta == 0.0) {
+        for (g = 0; g < 6; g++)
+            for (p = 0; p < 2; p++) {   /* 12 points: v on [0, 1/2] and [1/2, 1] */
+                double v = 0.25 * (1.0 + gx[g]) + 0.5 * p, v3 = v * v * v, t = tb * v3 * v;
+                aeroel__hankel2(mach * fabs(t), &h0, &h1);
+                sum = aeroel__cxadd(sum, aeroel__cxs(aeroel__cxmul(aeroel__cxexpi(t), h0),
+                                                     0.25 * gw[g] * 4.0 * v3 * tb));
+            }
+        return sum;
+    }
+    m = 1 + (int)(fabs(tb - ta) / 0.5);
+    for (p = 0; p < m; p++) {
+        double la = log(fabs(ta + (tb - ta) * p / m)), lb = log(fabs(ta + (tb - ta) * (p + 1) / m));
+        for (g = 0; g < 6; g++) {
+            double e = exp(0.5 * (la + lb) + 0.5 * (lb - la) * gx[g]), t = sg * e;
+            aeroel__hankel2(mach * e, &h0, &h1);
+            sum = aeroel__cxadd(sum, aeroel__cxs(aeroel__cxmul(aeroel__cxexpi(t), h0),
+                                                 0.5 * (lb - la) * gw[g] * t));
+        }
+    }
+    return sum;
+}
+
+/* K(x0) + beta / (2 pi x0) (the regular part beside the Cauchy term), given
+ * S = S(sc x0) */
+static aeroel__cx aeroel__possio_kreg(const aeroel__possio *p, double x0, aeroel__cx S)
+{
+    aeroel__cx h0, h1, e, G, Gp, K, T;
+    double b = p->beta, k = p->k;
+    aeroel__hankel2(p->mu * fabs(x0), &h0, &h1);
+    e = aeroel__cxexpi(p->ac * x0);
+    G = aeroel__cxmul(aeroel__cxv(0.0, -0.5 / b), aeroel__cxmul(e, h0));
+    Gp = aeroel__cxsub(aeroel__cxmul(aeroel__cxv(0.0, p->ac), h0), aeroel__cxs(h1, x0 < 0.0 ? -p->mu : p->mu));
+    Gp = aeroel__cxmul(aeroel__cxv(0.0, -0.5 / b), aeroel__cxmul(e, Gp));
+    /* -(k^2/2) T = e^{-ikx0} [i k Lm / (2 pi) + (i k beta / 4) S] */
+    T = aeroel__cxadd(aeroel__cxv(0.0, k * p->lm / (2.0 * AEROEL__PI)), aeroel__cxmul(aeroel__cxv(0.0, 0.25 * k * b), S));
+    T = aeroel__cxmul(aeroel__cxexpi(-k * x0), T);
+    K = aeroel__cxadd(aeroel__cxs(Gp, 0.5 * b * b), aeroel__cxmul(aeroel__cxv(0.0, -0.5 * k * (1.0 + p->mach * p->mach)), G));
+    K = aeroel__cxadd(K, T);
+    K.re += b / (2.0 * AEROEL__PI * x0);
+    return K;
+}
+
+/* Complex Gaussian elimination with partial pivoting: A (n x n, row-major)
+ * X = B (n x nr), the solution overwriting B. */
+static int aeroel__cx_solve(int n, aeroel__cx *A, int nr, aeroel__cx *B)
+{
+    int i, j, k, r;
+    for (k = 0; k < n; k++) {
+        int p = k;
+        double best = fabs(A[(size_t)k * n + k].re) + fabs(A[(size_t)k * n + k].im);
+        for (i = k + 1; i < n; i++) {
+            double v = fabs(A[(size_t)i * n + k].re) + fabs(A[(size_t)i * n + k].im);
+            if (v > best) { best = v; p = i; }
+        }
+        if (!(best > 0.0) || !aeroel__finite(best)) return AEROEL_ERR_SINGULAR;
+        if (p != k) {
+            for (j = 0; j < n; j++) {
+                aeroel__cx t = A[(size_t)k * n + j]; A[(size_t)k * n + j] = A[(size_t)p * n + j]; A[(size_t)p * n + j] = t;
+            }
+            for (r = 0; r < nr; r++) {
+                aeroel__cx t = B[(size_t)k * nr + r]; B[(size_t)k * nr + r] = B[(size_t)p * nr + r]; B[(size_t)p * nr + r] = t;
+            }
+        }
+        for (i = k + 1; i < n; i++) {
+            aeroel__cx f = aeroel__cxdiv(A[(size_t)i * n + k], A[(size_t)k * n + k]);
+            for (j = k + 1; j < n; j++)
+                A[(size_t)i * n + j] = aeroel__cxsub(A[(size_t)i * n + j], aeroel__cxmul(f, A[(size_t)k * n + j]));
+            for (r = 0; r < nr; r++)
+                B[(size_t)i * nr + r] = aeroel__cxsub(B[(size_t)i * nr + r], aeroel__cxmul(f, B[(size_t)k * nr + r]));
+        }
+    }
+    for (i = n - 1; i >= 0; i--)
+        for (r = 0; r < nr; r++) {
+            aeroel__cx s = B[(size_t)i * nr + r];
+            for (j = i + 1; j < n; j++) s = aeroel__cxsub(s, aeroel__cxmul(A[(size_t)i * n + j], B[(size_t)j * nr + r]));
+            B[(size_t)i * nr + r] = aeroel__cxdiv(s, A[(size_t)i * n + i]);
+        }
+    return AEROEL_OK;
+}
+
+/* The chordwise loads of two downwash shapes, w/U = 1 and w/U = x:
+ * res = {int Dp dx, int Dp x dx} for each, Dp per rho U^2, x in semichords.
+ * Pressure Dp(theta) = c_0 cot(theta/2) + sum_{n>=1} c_n sin(n theta),
+ * x = -cos(theta) (Kutta condition at the trailing edge, the square-root
+ * singularity at the leading edge); collocation at theta_j = 2 pi j /
+ * (2N + 1), j = 1..N. The Cauchy part -(beta/2 pi) int Dp / (x - xi) is
+ * Glauert's integral, pi for cot(theta/2) and -pi cos(n theta_j) for
+ * sin(n theta); the regular part of the kernel (logarithmic at x0 = 0) by
+ * Gauss-Legendre on either side of theta_j, graded as (1 - u)^4 towards it,
+ * with 2N + 8 points a side, S(X) accumulated node to node. */
+static int aeroel__possio_solve(double mach, double k, int nterms, aeroel__cx res[4])
+{
+    aeroel__possio p;
+    aeroel__cx *A, *B;
+    double *ug, *uw;
+    int N = nterms, nq, j, n, q, side, st;
+    if (k == 0.0 || mach == 0.0) {   /* closed forms */
+        double b = sqrt(1.0 - mach * mach);
+        aeroel__cx C = aeroel__cxv(1.0, 0.0);
+        if (k > 0.0) {                /* Theodorsen: C = H1 / (H1 + i H0) of k */
+            aeroel__cx h0, h1;
+            aeroel__hankel2(k, &h0, &h1);
+            C = aeroel__cxdiv(h1, aeroel__cxadd(h1, aeroel__cxmul(aeroel__cxv(0.0, 1.0), h0)));
+        }
+        res[0] = aeroel__cxv(-2.0 * AEROEL__PI * C.re / b, (-2.0 * AEROEL__PI * C.im - AEROEL__PI * k) / b);
+        res[1] = aeroel__cxs(C, AEROEL__PI / b);
+        res[2] = aeroel__cxs(C, -AEROEL__PI / b);
+        res[3] = aeroel__cxv((-0.5 * AEROEL__PI + 0.5 * AEROEL__PI * C.re) / b,
+                             (-0.125 * AEROEL__PI * k + 0.5 * AEROEL__PI * C.im) / b);
+        return AEROEL_OK;
+    }
+    if (N <= 0) {
+        double need = 12.0 + ceil(1.2 * k / (1.0 - mach));
+        if (need > AEROEL_POSSIO_MAX_TERMS) return AEROEL_ERR_RANGE;
+        N = (int)need;
+    }
+    if (N < 2 || N > AEROEL_POSSIO_MAX_TERMS) return AEROEL_ERR_SIZE;
+    nq = 2 * N + 8;
+    A = (aeroel__cx *)AEROEL_MALLOC(sizeof(aeroel__cx) * ((size_t)N * N + 2 * (size_t)N) + sizeof(double) * 2 * nq);
+    if (!A) return AEROEL_ERR_NOMEM;
+    B = A + (size_t)N * N;
+    ug = (double *)(B + 2 * (size_t)N);
+    uw = ug + nq;
+    aeroel__possio_setup(&p, mach, k);
+    aeroel__gauss_legendre(nq, ug, uw);
+    for (q = 0; q < nq; q++) { ug[q] = 0.5 * (1.0 - ug[q]); uw[q] *= 0.5; }   /* ascending on [0, 1] */
+    for (j = 0; j < N; j++) {
+        double ph = 2.0 * AEROEL__PI * (j + 1) / (2.0 * N + 1.0);
+        aeroel__cx *row = A + (size_t)j * N;
+        row[0] = aeroel__cxv(-0.5 * p.beta, 0.0);
+        for (n = 1; n < N; n++) row[n] = aeroel__cxv(0.5 * p.beta * cos(n * ph), 0.0);
+        B[2 * j] = aeroel__cxv(1.0, 0.0);
+        B[2 * j + 1] = aeroel__cxv(-cos(ph), 0.0);
+        for (side = 0; side < 2; side++) {
+            double span = side == 0 ? ph : AEROEL__PI - ph, Xprev = 0.0;
+            aeroel__cx S = aeroel__cxv(0.0, 0.0);
+            for (q = 0; q < nq; q++) {
+                double u4 = ug[q] * ug[q] * ug[q] * ug[q], dth = side == 0 ? -span * u4 : span * u4;
+                double th = ph + dth, st_ = sin(th), s1, s0 = 0.0, c1;
+                double x0 = -2.0 * sin(ph + 0.5 * dth) * sin(0.5 * dth), X = p.sc * x0;
+                double wt = uw[q] * span * 4.0 * ug[q] * ug[q] * ug[q] * st_;
+                aeroel__cx K;
+                S = aeroel__cxadd(S, aeroel__possio_sint(mach, Xprev, X));
+                Xprev = X;
+                K = aeroel__cxs(aeroel__possio_kreg(&p, x0, S), wt);
+                row[0] = aeroel__cxadd(row[0], aeroel__cxs(K, (1.0 + cos(th)) / st_));
+                /* sin(n th) by the Chebyshev recurrence */
+                s1 = st_; c1 = 2.0 * cos(th);
+                for (n = 1; n < N; n++) {
+                    double s2 = c1 * s1 - s0;
+                    row[n] = aeroel__cxadd(row[n], aeroel__cxs(K, s1));
+                    s0 = s1; s1 = s2;
+                }
+            }
+        }
+    }
+    st = aeroel__cx_solve(N, A, 2, B);
+    if (st == AEROEL_OK)
+        for (j = 0; j < 2; j++) {
+            aeroel__cx c0 = B[j], c1 = B[2 + j], c2 = N > 2 ? B[4 + j] : aeroel__cxv(0.0, 0.0);
+            res[2 * j] = aeroel__cxadd(aeroel__cxs(c0, AEROEL__PI), aeroel__cxs(c1, 0.5 * AEROEL__PI));
+            res[2 * j + 1] = aeroel__cxadd(aeroel__cxs(c0, -0.5 * AEROEL__PI), aeroel__cxs(c2, -0.25 * AEROEL__PI));
+            if (!aeroel__finite(res[2 * j].re) || !aeroel__finite(res[2 * j].im) ||
+                !aeroel__finite(res[2 * j + 1].re) || !aeroel__finite(res[2 * j + 1].im))
+                st = AEROEL_ERR_NONFINITE;
+        }
+    AEROEL_FREE(A);
+    return st;
+}
+
+static int aeroel__possio_check(double mach, double k, int nterms)
+{
+    if (!aeroel__finite(mach) || !aeroel__finite(k)) return AEROEL_ERR_NONFINITE;
+    if (mach < 0.0 || mach >= 1.0 || k < 0.0) return AEROEL_ERR_RANGE;
+    if (nterms < 0 || nterms == 1 || nterms > AEROEL_POSSIO_MAX_TERMS) return AEROEL_ERR_SIZE;
+    return AEROEL_OK;
+}
+
+AEROEL_DEF int aeroel_possio(double mach, double k, double a, int nterms, double out[8])
+{
+    aeroel__cx r[4], Q[4], f1, f2, ik = aeroel__cxv(0.0, k);
+    int st, i;
+    if (!out) return AEROEL_ERR_NULL;
+    if ((st = aeroel__possio_check(mach, k, nterms)) != AEROEL_OK) return st;
+    if (!aeroel__finite(a)) return AEROEL_ERR_NONFINITE;
+    if ((st = aeroel__possio_solve(mach, k, nterms, r)) != AEROEL_OK) return st;
+    /* plunge h (down): w/U = -i k h; pitch about a: w/U = -[(1 - i k a) + i k x] */
+    f1 = aeroel__cxv(-1.0, k * a);
+    f2 = aeroel__cxv(0.0, -k);
+    Q[0] = aeroel__cxmul(aeroel__cxs(ik, -1.0), r[0]);
+    Q[1] = aeroel__cxadd(aeroel__cxmul(f1, r[0]), aeroel__cxmul(f2, r[2]));
+    Q[2] = aeroel__cxmul(aeroel__cxs(ik, -1.0), r[1]);     /* int Dp x dx, then moments */
+    Q[3] = aeroel__cxadd(aeroel__cxmul(f1, r[1]), aeroel__cxmul(f2, r[3]));
+    Q[2] = aeroel__cxs(aeroel__cxsub(Q[2], aeroel__cxs(Q[0], a)), -0.5);
+    Q[3] = aeroel__cxs(aeroel__cxsub(Q[3], aeroel__cxs(Q[1], a)), -0.5);
+    for (i = 0; i < 4; i++) { out[2 * i] = Q[i].re; out[2 * i + 1] = Q[i].im; }
+    return AEROEL_OK;
+}
+
+AEROEL_DEF int aeroel_possio_indicial(double mach, double k, int nterms, double F[8])
+{
+    aeroel__cx r[4], f[4];
+    int st, i;
+    if (!F) return AEROEL_ERR_NULL;
+    if ((st = aeroel__possio_check(mach, k, nterms)) != AEROEL_OK) return st;
+    if ((st = aeroel__possio_solve(mach, k, nterms, r)) != AEROEL_OK) return st;
+    /* alpha: w/U = -1; Q: w/U = -(x + 1)/2. Lift / (2 pi), LE moment
+     * -(1/2) int Dp (x + 1) dx / (2 pi) */
+    f[0] = aeroel__cxs(r[0], -1.0 / (2.0 * AEROEL__PI));
+    f[1] = aeroel__cxs(aeroel__cxadd(r[1], r[0]), 0.25 / AEROEL__PI);
+    f[2] = aeroel__cxs(aeroel__cxadd(r[0], r[2]), -0.25 / AEROEL__PI);
+    f[3] = aeroel__cxs(aeroel__cxadd(aeroel__cxadd(r[0], r[1]), aeroel__cxadd(r[2], r[3])), 0.125 / AEROEL__PI);
+    for (i = 0; i < 4; i++) { F[2 * i] = f[i].re; F[2 * i + 1] = f[i].im; }
+    return AEROEL_OK;
+}
+
+AEROEL_DEF int aeroel_possio_kernel(double mach, double k, double x0, double K[2])
+{
+    aeroel__possio p;
+    aeroel__cx v, S;
+    double X;
+    if (!K) return AEROEL_ERR_NULL;
+    if (!aeroel__finite(mach) || !aeroel__finite(k) || !aeroel__finite(x0)) return AEROEL_ERR_NONFINITE;
+    if (!(mach > 0.0) || mach >= 1.0 || !(k > 0.0) || x0 == 0.0) return AEROEL_ERR_RANGE;
+    aeroel__possio_setup(&p, mach, k);
+    X = p.sc * x0;
+    /* S(X) in pieces growing geometrically from near 0 */
+    S = aeroel__possio_sint(mach, 0.0, X * 1e-6);
+    {
+        double t = X * 1e-6;
+        while (fabs(t) < fabs(X)) {
+            double t2 = fabs(2.0 * t) < fabs(X) ? 2.0 * t : X;
+            S = aeroel__cxadd(S, aeroel__possio_sint(mach, t, t2));
+            t = t2;
+        }
+    }
+    v = aeroel__possio_kreg(&p, x0, S);
+    v.re -= p.beta / (2.0 * AEROEL__PI * x0);
+    K[0] = v.re;
+    K[1] = v.im;
+    return AEROEL_OK;
+}
 
 /* ========================================================================== */
 /*  6. AEROELASTIC STATE SPACE                                                  */

@@ -9,6 +9,7 @@ void test_structure(void);
 void test_exact(void);
 void test_eig(void);
 void test_aero(void);
+void test_possio(void);
 void test_indicial(void);
 void test_paper(void);
 void test_response(void);
@@ -19,6 +20,7 @@ int main(void)
     test_structure();
     test_exact();
     test_eig();
+    test_possio();
     test_indicial();
     test_aero();
     test_paper();
