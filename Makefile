@@ -8,7 +8,7 @@ EXAMPLES = $(B)/structure $(B)/embed $(B)/response $(B)/aeroel $(B)/tn2121 $(B)/
 CLI_DEPS = aeroel.h examples/aeroel_cli.h
 FIGS    = fig3 fig5 fig6 fig13 fig14 fig15
 
-.PHONY: all run test test-lib test-cli plots sanitize valgrind bench clean
+.PHONY: all run test test-lib test-cli plots sanitize valgrind bench clean indicial-table
 all: $(EXAMPLES) $(B)/tests
 
 $(B):
@@ -32,7 +32,7 @@ $(B)/tn2121: examples/tn2121.c $(CLI_DEPS) | $(B)
 $(B)/aeroel-plots: examples/plots.c $(CLI_DEPS) | $(B)
 	$(CC) $(CFLAGS) -I. examples/plots.c -o $@ $(LDLIBS)
 
-$(B)/tests: $(TESTS) tests/test.h tests/theodorsen.h aeroel.h | $(B)
+$(B)/tests: $(TESTS) tests/test.h tests/theodorsen.h tests/indicial_fit.h aeroel.h | $(B)
 	$(CC) $(CFLAGS) -I. $(TESTS) -o $@ $(LDLIBS)
 
 # The main job: the NACA TN-2121 validation table, after the structural
@@ -69,6 +69,14 @@ sanitize: | $(B)
 
 valgrind: $(B)/tests
 	valgrind --error-exitcode=1 --leak-check=full -q ./$(B)/tests
+
+# The compressible indicial table of aeroel.h, fitted to the exact solution
+# (a few minutes): prints the rows to paste between the table markers of
+# aeroel.h, the accuracy per Mach number on the terminal.
+indicial-table: | $(B)
+	$(CC) $(CFLAGS) -I. tests/gen_indicial.c -o $(B)/gen_indicial $(LDLIBS)
+	./$(B)/gen_indicial 3 3 > $(B)/indicial_table.txt
+	@echo "rows in $(B)/indicial_table.txt"
 
 bench: | $(B)
 	sh tests/bench/run.sh $(B)

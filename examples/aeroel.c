@@ -63,7 +63,7 @@ static void help_main(FILE *f)
             "Haddadpour, J. Vib. Acoust. 135 (2013)).\n\n"
             "commands:\n"
             "  modes FILE [--count K]            natural modes: mode,omega_rad_s,freq_hz,type\n"
-            "  flutter FILE [--from M0] [--to M1] [--step DM]\n"
+            "  flutter FILE [--from M0] [--to M1] [--step DM] [--method state|pk]\n"
             "                                    first instability: type, mach, speed, frequency, mode\n"
             "  divergence FILE                   static divergence: speed, mach\n"
             "  vg FILE [--from M0] [--to M1] [--steps N] [--modes K] [--svg PATH]\n"
@@ -90,7 +90,8 @@ static void help_command(const char *cmd)
                "Look for: the first bending and torsion frequencies; with a CAS box the\n"
                "bending-twist coupling a37 mixes them.\n", prog);
     else if (!strcmp(cmd, "flutter"))
-        printf("usage: %s flutter FILE [--from M0] [--to M1] [--step DM] [--aero MODEL]\n"
+        printf("usage: %s flutter FILE [--from M0] [--to M1] [--step DM] [--method state|pk]\n"
+               "                [--aero MODEL]\n"
                "Raises the Mach number from M0 (default 0.05) to M1 (default 0.95; 0.9, the\n"
                "fit's limit, when compressible) in steps DM\n"
                "(default 0.05) at the [flow] density and speed of sound, and refines the first\n"
@@ -101,7 +102,10 @@ static void help_command(const char *cmd)
                "  without, DB/DT bending/torsion divergence, - none), then density,\n"
                "  speed_of_sound and aero. With no instability in range: type = none and\n"
                "  mach = speed = inf. With aero = none the structure alone cannot flutter:\n"
-               "  type = none and a note line.\n", prog);
+               "  type = none and a note line.\n"
+               "--method pk: the p-k method with the exact strip loads (Possio's oscillating\n"
+               "  airfoil) instead of the state space with the finite-state loads: flutter\n"
+               "  only, an independent check of the boundary (mode PB/PT).\n", prog);
     else if (!strcmp(cmd, "divergence"))
         printf("usage: %s divergence FILE [--aero MODEL]\n"
                "Static divergence from (K_s - q_n K_a) x = 0 at the [flow] density and speed\n"
@@ -148,6 +152,7 @@ static int usage(const char *fmt, const char *arg)
 typedef struct opts {
     const char *cmd, *file, *svg, *init;
     int aero;                           /* -1 = the file's */
+    int pk;                             /* flutter --method pk */
     double from, to, step, mach, time, dt;
     int has_from, has_to, has_step, has_mach, has_time, has_dt;
     int steps, has_steps, modes, has_modes, count, has_count;
@@ -201,6 +206,12 @@ static int parse_opts(int argc, char **argv, opts *o)
                 else if (cli_strieq(v, "incompressible")) o->aero = AEROEL_AERO_INCOMPRESSIBLE;
                 else if (cli_strieq(v, "none")) o->aero = AEROEL_AERO_NONE;
                 else return usage("--aero: '%s' is not compressible, incompressible or none", v);
+            } else if (!strcmp(a, "--method")) {
+                if (!v) return usage("%s needs a value", a);
+                if (cli_strieq(v, "pk") || cli_strieq(v, "p-k")) o->pk = 1;
+                else if (cli_strieq(v, "state") || cli_strieq(v, "state-space")) o->pk = 0;
+                else return usage("--method: '%s' is not state or pk", v);
+                if (strcmp(o->cmd, "flutter")) return usage("--method applies to 'flutter' only%s", "");
             } else if (!strcmp(a, "--from")) { r = opt_num(a, v, &o->from); o->has_from = 1; }
             else if (!strcmp(a, "--to")) { r = opt_num(a, v, &o->to); o->has_to = 1; }
             else if (!strcmp(a, "--step")) { r = opt_num(a, v, &o->step); o->has_step = 1; }
@@ -302,9 +313,10 @@ static int cmd_flutter(const opts *o, const cli_wing *w, cli_model *m)
     if (!(sr.step > 0.0) || (sr.mach_to - sr.mach_from) / sr.step > 10000.0)
         return usage("--step must be positive and give at most 10000 points%s", "");
     if (cli_aero_init(w, m, &ae)) return 1;
-    s = aeroel_stability(&ae, m->density, m->speed_of_sound, &sr, &r);
+    s = o->pk ? aeroel_flutter_pk(&ae, m->density, m->speed_of_sound, &sr, &r)
+              : aeroel_stability(&ae, m->density, m->speed_of_sound, &sr, &r);
     aeroel_aeroelastic_free(&ae);
-    if (s != AEROEL_OK) return analysis_error(w, "the stability search", s);
+    if (s != AEROEL_OK) return analysis_error(w, o->pk ? "the p-k flutter search" : "the stability search", s);
     if (r.type == AEROEL_STABLE)
         printf("type = none\nmach = inf\nspeed = inf\nfrequency = 0\nfrequency_hz = 0\nmode = -\n");
     else
@@ -313,6 +325,7 @@ static int cmd_flutter(const opts *o, const cli_wing *w, cli_model *m)
                r.frequency / (2.0 * CLI_PI), r.code);
     printf("density = %.6g\nspeed_of_sound = %.6g\naero = %s\n", m->density, m->speed_of_sound,
            cli_aero_name(m->wing.model));
+    printf("method = %s\n", o->pk ? "pk" : "state-space");
     if (r.type == AEROEL_STABLE) printf("note = no instability for %g <= M <= %g\n", sr.mach_from, sr.mach_to);
     return 0;
 }

@@ -212,10 +212,65 @@ static void test_aero_errors(void)
     CHECK_STATUS(aeroel_strip_response(&wg, 5.0, &f, 0.3, out), AEROEL_ERR_VALUE);
 }
 
+/* The p-k method with the exact strip loads (aeroel_flutter_pk) against
+ * the state space (aeroel_stability) and the classical k-method value. */
+static void test_pk(void)
+{
+    /* sea level and two ISA altitudes (8 km, 11 km) where the Goland wing
+       flutters at M = 0.55-0.75 */
+    static const double rho[3] = {1.225, 0.5258, 0.3639}, sos[3] = {340.3, 308.1, 295.1};
+    wingcase w;
+    aeroel_instability rs, rp;
+    int i;
+    TEST_GROUP("p-k flutter with exact loads: Goland, Theodorsen's limit and three altitudes");
+    CHECK_STATUS(goland(&w, AEROEL_AERO_INCOMPRESSIBLE, 8), AEROEL_OK);
+    CHECK_STATUS(aeroel_flutter_pk(&w.ae, 1.225, 340.3, NULL, &rp), AEROEL_OK);
+    /* 136.95 m/s: Theodorsen's loads, the k-method (Bisplinghoff-Ashley-
+       Halfman's classical Goland result, strip theory); p-k and k agree at
+       zero damping. 0.5 %: the Galerkin structure (n = 8, 3e-5 from exact)
+       and the flutter-point refinement to dM = 1e-4 */
+    CHECK(rp.type == AEROEL_FLUTTER, "incompressible p-k: flutter");
+    CHECK_REL(rp.speed, 136.95, 0.005, "p-k, Theodorsen: the k-method's 136.95 m/s");
+    printf("   p-k, Theodorsen loads: %.2f m/s, %.2f rad/s (k-method 136.95 m/s), %d load evaluations\n",
+           rp.speed, rp.frequency, rp.nsolves);
+    CHECK_STATUS(aeroel_stability(&w.ae, 1.225, 340.3, NULL, &rs), AEROEL_OK);
+    printf("   state space, Wagner fit + apparent mass: %.2f m/s, %.2f rad/s\n", rs.speed, rs.frequency);
+    wing_close(&w);
+    CHECK_STATUS(goland(&w, AEROEL_AERO_COMPRESSIBLE, 8), AEROEL_OK);
+    printf("   density  sound |  state space: M_f   U_f    omega |  p-k (Possio): M_f   U_f    omega | diff\n");
+    for (i = 0; i < 3; i++) {
+        CHECK_STATUS(aeroel_stability(&w.ae, rho[i], sos[i], NULL, &rs), AEROEL_OK);
+        CHECK_STATUS(aeroel_flutter_pk(&w.ae, rho[i], sos[i], NULL, &rp), AEROEL_OK);
+        printf("   %.4f  %5.1f |  %.4f  %6.2f  %6.2f |  %.4f  %6.2f  %6.2f | %+.2f %%\n", rho[i], sos[i],
+               rs.mach, rs.speed, rs.frequency, rp.mach, rp.speed, rp.frequency,
+               100.0 * (rs.speed / rp.speed - 1.0));
+        CHECK(rs.type == AEROEL_FLUTTER && rp.type == AEROEL_FLUTTER, "flutter by both at rho = %g", rho[i]);
+        /* 1 %: the issue's bound; the finite-state loads are within ~1 % of
+           the exact ones at these Mach numbers (test_indicial.c) */
+        CHECK_REL(rs.speed, rp.speed, 0.01, "state space against p-k with exact loads");
+        CHECK_REL(rs.frequency, rp.frequency, 0.02, "flutter frequency, state space against p-k");
+        if (i > 0) CHECK(rp.mach >= 0.55 && rp.mach <= 0.75, "altitude case: M_f = %.3f in 0.55-0.75", rp.mach);
+    }
+    /* sea level: exact strip theory with Possio loads, the issue's 137.3 m/s
+       and 66.8 rad/s at M = 0.404 (an independent solver) */
+    CHECK_STATUS(aeroel_flutter_pk(&w.ae, 1.225, 340.3, NULL, &rp), AEROEL_OK);
+    CHECK_REL(rp.speed, 137.3, 0.002, "p-k, Possio loads, sea level: 137.3 m/s");
+    CHECK_REL(rp.frequency, 66.8, 0.002, "p-k, Possio loads, sea level: 66.8 rad/s");
+    CHECK_STATUS(aeroel_flutter_pk(NULL, 1.225, 340.3, NULL, &rp), AEROEL_ERR_NULL);
+    CHECK_STATUS(aeroel_flutter_pk(&w.ae, 1.225, 340.3, NULL, NULL), AEROEL_ERR_NULL);
+    CHECK_STATUS(aeroel_flutter_pk(&w.ae, -1.0, 340.3, NULL, &rp), AEROEL_ERR_VALUE);
+    CHECK_STATUS(aeroel_flutter_pk(&w.ae, NAN, 340.3, NULL, &rp), AEROEL_ERR_NONFINITE);
+    wing_close(&w);
+    CHECK_STATUS(goland(&w, AEROEL_AERO_NONE, 4), AEROEL_OK);
+    CHECK_STATUS(aeroel_flutter_pk(&w.ae, 1.225, 340.3, NULL, &rp), AEROEL_ERR_VALUE);
+    wing_close(&w);
+}
+
 void test_aero(void)
 {
     test_theodorsen();
     test_goland();
+    test_pk();
     test_divergence();
     test_aero_errors();
 }
