@@ -6,7 +6,7 @@ B       = build
 TESTS   = tests/run.c tests/test_structure.c tests/test_exact.c tests/test_eig.c tests/test_possio.c tests/test_indicial.c tests/test_aero.c tests/test_paper.c tests/test_response.c tests/test_alloc.c
 EXAMPLES = $(B)/structure $(B)/embed $(B)/response $(B)/aeroel $(B)/tn2121 $(B)/aeroel-plots
 CLI_DEPS = aeroel.h examples/aeroel_cli.h
-FIGS    = fig3 fig5 fig6 fig13 fig14 fig15
+FIGS    = fig3 fig5 fig6 fig13 fig14 fig15 loads
 
 .PHONY: all run test test-lib test-cli plots sanitize valgrind bench clean indicial-table
 all: $(EXAMPLES) $(B)/tests

@@ -8,8 +8,10 @@
  * single-cell thin-walled composite box beam (Librescu & Song theory:
  * transverse shear, anisotropy, warping restraint, rotary inertia) or an
  * equivalent beam given by its section properties; the air is strip theory
- * with unsteady indicial aerodynamics (compressible, Mach-dependent fits)
- * or Theodorsen's incompressible theory. It follows
+ * with unsteady indicial aerodynamics (compressible, Mach-dependent fits to
+ * the exact oscillating-airfoil solution, which the header also carries:
+ * Possio's integral equation) or Theodorsen's incompressible theory. A p-k
+ * solver with the exact loads cross-checks the flutter boundary. It follows
  *
  *   [P] S. A. Sina, T. Farsadi, H. Haddadpour, "Aeroelastic stability and
  *       response of composite swept wings in subsonic flow using indicial
@@ -19,7 +21,8 @@
  * Equation numbers "Eq. N" below are those of [P]. The sections follow the
  * data: 1 laminate -> 2 section -> 3 Galerkin matrices -> 4 natural modes ->
  * 5 aerodynamics -> 6 state space -> 7 linear algebra -> 8 analyses
- * (stability boundary, V-g, static divergence). Every intermediate quantity
+ * (stability boundary, V-g, static divergence, p-k) -> 9 time response.
+ * Every intermediate quantity
  * (ply stiffness, K_ij, a_ij, b_i, indicial coefficients, M_s, K_s, A) is
  * reachable through a public function, for checking and teaching.
  *
@@ -117,6 +120,12 @@
  * ============================================================================
  *   0.1.0 (2026-12-13)  structure, modes, eigensolver, aerodynamics, state
  *                       space, stability boundary, V-g, static divergence
+ *   0.2.0 (2026-12-15)  exact oscillating airfoil (aeroel_possio), Bessel
+ *                       functions; compressible indicial functions refitted
+ *                       to it (nine terms with damped oscillations, a table
+ *                       in M; aeroel_indicial has the term frequencies w,
+ *                       and its range starts at M = 0.125); p-k flutter
+ *                       with exact loads (aeroel_flutter_pk)
  *
  * The licence (MIT) is at the end of this file.
  */
@@ -124,7 +133,7 @@
 #define AEROEL_H
 
 #define AEROEL_VERSION_MAJOR 0
-#define AEROEL_VERSION_MINOR 1
+#define AEROEL_VERSION_MINOR 2
 #define AEROEL_VERSION_PATCH 0
 
 #ifdef AEROEL_STATIC
@@ -504,14 +513,16 @@ AEROEL_DEF int aeroel_possio_kernel(double mach, double k, double x0, double K[2
  *  6. AEROELASTIC STATE SPACE  ([P] Eq. 58-62)
  * ========================================================================== */
 /* X = [q, q_t, lag states]; X_t = A X. The lag states of each input (angle
- * of attack, pitch rate) and each exponential are fields along the span,
+ * of attack, pitch rate) and each term of the indicial functions (an
+ * exponential, or one half of a damped oscillation) are fields along the span,
  * expanded in nleg Legendre polynomials (aeroel_wing.lag_functions; by
  * default (nfun + 2) / 2 + 2: the lag fields are smooth along the span, and
  * on the paper's wing this gives the flutter Mach number of nleg = nfun + 2,
  * which represents the inputs exactly, to 1e-6). State size:
  *     nstate = 2 ndof + ninput * nlag * nleg
- * with ninput = 2, nlag from the indicial fit (compressible), ninput = 1,
- * nlag = 3 (incompressible), none for AEROEL_AERO_NONE. */
+ * with ninput = 2, nlag = 9 from the indicial fit (compressible), ninput =
+ * 1, nlag = 3 (incompressible), none for AEROEL_AERO_NONE. The lag rows are
+ * diagonal but for the 2 x 2 blocks of the oscillating pairs. */
 typedef struct aeroel_aeroelastic {
     const aeroel_structure *st; /* not owned; must outlive this object */
     aeroel_wing wing;

@@ -560,6 +560,7 @@ typedef struct cli_series {
     const double *x, *y;
     int stride;         /* of y (1 = contiguous) */
     int dots;           /* 1: markers only, 2: line and markers */
+    int colour;         /* 0: by position; c > 0: palette entry c - 1 */
 } cli_series;
 
 static const char *const cli_colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
@@ -602,7 +603,7 @@ CLI_FN void cli_svg_panel(FILE *f, double px, double py, double pw, double ph, c
                           const char *xlabel, const char *ylabel, int ns, const cli_series *s,
                           double ymin_fix, double ymax_fix, double yref)
 {
-    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY, step, t;
+    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY, step, ystep, t;
     double L = px + 70, R = px + pw - 15, T = py + 30, B = py + ph - 50;
     int i, j, any = 0;
     for (i = 0; i < ns; i++)
@@ -623,10 +624,8 @@ CLI_FN void cli_svg_panel(FILE *f, double px, double py, double pw, double ph, c
     if (y1 - y0 <= 1e-300 * (1 + fabs(y0))) { double d = fabs(y0) > 0 ? 0.1 * fabs(y0) : 0.5; y0 -= d; y1 += d; }
     step = cli_nice_step(x1 - x0, 6);
     x0 = floor(x0 / step + 1e-9) * step; x1 = ceil(x1 / step - 1e-9) * step;
-    {
-        double ys = cli_nice_step(y1 - y0, 6);
-        y0 = floor(y0 / ys + 1e-9) * ys; y1 = ceil(y1 / ys - 1e-9) * ys;
-    }
+    ystep = cli_nice_step(y1 - y0, 6);   /* the ticks use the step the ends were rounded to */
+    y0 = floor(y0 / ystep + 1e-9) * ystep; y1 = ceil(y1 / ystep - 1e-9) * ystep;
 #define CLI_SX(v) (L + ((v) - x0) / (x1 - x0) * (R - L))
 #define CLI_SY(v) (B - ((v) - y0) / (y1 - y0) * (B - T))
     fprintf(f, "<g>\n<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"none\" stroke=\"black\"/>\n",
@@ -639,7 +638,7 @@ CLI_FN void cli_svg_panel(FILE *f, double px, double py, double pw, double ph, c
         fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#ddd\"/>", X, T, X, B);
         fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">%g</text>\n", X, B + 16, fabs(t) < 1e-12 * step ? 0.0 : t);
     }
-    step = cli_nice_step(y1 - y0, 6);
+    step = ystep;
     for (t = y0; t <= y1 + 0.5 * step; t += step) {
         double Y = CLI_SY(t);
         fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#ddd\"/>", L, Y, R, Y);
@@ -656,7 +655,7 @@ CLI_FN void cli_svg_panel(FILE *f, double px, double py, double pw, double ph, c
     cli_xml_text(f, ylabel);
     fputs("</text>\n", f);
     for (i = 0; i < ns; i++) {
-        const char *col = cli_colours[i % 10];
+        const char *col = s[i].colour > 0 ? cli_colours[(s[i].colour - 1) % 10] : cli_colours[i % 10];
         int pen = 0, st = s[i].stride ? s[i].stride : 1;
         fprintf(f, "<g class=\"series\" data-name=\"");
         cli_xml_text(f, s[i].name);

@@ -11,6 +11,9 @@
  *   fig13  V-g and V-omega of theta = -70 deg, a = -0.45 (table5_m70_a045.ini)
  *   fig14  instability Mach number versus sweep -45..45 deg, theta = -20, -30
  *   fig15  instability frequency versus sweep (as fig14)
+ *   loads  the four strip transfer functions against the reduced frequency at
+ *          M = 0.3, 0.5, 0.7 (axis a = -0.4): the exact oscillating airfoil
+ *          (aeroel_possio, lines) and the finite-state model (markers)
  * writes OUTDIR/FIG.svg and OUTDIR/FIG.csv. The wings are read from DIR
  * (default examples/wings): table5.ini, modified in memory per point.
  * The compressible curves are drawn when the build has the compressible
@@ -101,6 +104,7 @@ static int fig3(const char *dir)
         cli_model_free(&m);
     }
     fclose(c);
+    memset(s, 0, sizeof s);
     for (k = 0; k < 4; k++) { s[k].name = nm[k]; s[k].n = 19; s[k].x = th; s[k].y = &om[0][k]; s[k].stride = 4; s[k].dots = 2; }
     if (!(g = out(dir, "fig3", "svg"))) return 1;
     cli_svg_begin(g, 700, 480);
@@ -145,6 +149,7 @@ static int sweep_fig(const char *dir, const char *fig, int vs_sweep, int freq)
         }
     }
     fclose(csv);
+    memset(s, 0, sizeof s);
     for (c = 0; c < nc; c++)
         for (j = 0; j < 2; j++) {
             int model = models[vs_sweep ? c % nm : c], any = 0, k;
@@ -205,6 +210,7 @@ static int fig13(const char *dir)
         }
     fclose(c);
     if (!(g = out(dir, "fig13", "svg"))) return 1;
+    memset(s, 0, sizeof s);
     for (k = 0; k < NK; k++) {
         snprintf(names[k], sizeof names[k], "mode %d", k + 1);
         s[k].name = names[k]; s[k].n = NM; s[k].x = spd; s[k].y = sig + k; s[k].stride = NK; s[k].dots = 0;
@@ -221,12 +227,85 @@ static int fig13(const char *dir)
     return fclose(g) != 0;
 }
 
+/* the strip transfer functions, exact and finite-state */
+static int loads(const char *dir)
+{
+    enum { NK = 31, NMACH = 3 };
+    static const double machs[NMACH] = {0.3, 0.5, 0.7};
+    static const char *const tf[4] = {"C_L,h (plunge)", "C_L,alpha (pitch)", "C_M,h (plunge)",
+                                      "C_M,alpha (pitch)"};
+    double k[NK], ex[NMACH][4][2][NK], fs[NMACH][4][2][NK], a = -0.4;
+    cli_series s[4];
+    FILE *c, *g;
+    int im, i, j, p;
+    if (!(c = out(dir, "loads", "csv"))) return 1;
+    fprintf(c, "mach,k,function,exact_re,exact_im,finite_state_re,finite_state_im\n");
+    for (im = 0; im < NMACH; im++)
+        for (i = 0; i < NK; i++) {
+            double q[8], o[8], M = machs[im], qd = 0.5 * M * M;
+            aeroel_wing wg;
+            aeroel_flow f;
+            k[i] = 0.02 + (1.5 - 0.02) * i / (NK - 1);
+            memset(&wg, 0, sizeof wg);
+            wg.semichord = 1.0; wg.a = a; wg.lift_slope = AEROEL_SLOPE_2D;
+            f.density = 1.0; f.speed_of_sound = 1.0; f.mach = M;
+            if (aeroel_possio(M, k[i], a, 0, q) != AEROEL_OK || aeroel_strip_response(&wg, 10.0, &f, k[i], o) != AEROEL_OK) {
+                fclose(c);
+                return 1;
+            }
+            /* the strip's dimensional loads per unit v0 (= -h b) and phi, as coefficients */
+            {
+                double fsc[8] = {-o[0] / (2 * qd), -o[1] / (2 * qd), o[4] / (2 * qd), o[5] / (2 * qd),
+                                 -o[2] / (4 * qd), -o[3] / (4 * qd), o[6] / (4 * qd), o[7] / (4 * qd)};
+                for (j = 0; j < 4; j++)
+                    for (p = 0; p < 2; p++) {
+                        ex[im][j][p][i] = q[2 * j + p];
+                        fs[im][j][p][i] = fsc[2 * j + p];
+                    }
+            }
+            for (j = 0; j < 4; j++)
+                fprintf(c, "%g,%.6g,%s,%.8g,%.8g,%.8g,%.8g\n", M, k[i], tf[j], ex[im][j][0][i], ex[im][j][1][i],
+                        fs[im][j][0][i], fs[im][j][1][i]);
+        }
+    fclose(c);
+    if (!(g = out(dir, "loads", "svg"))) return 1;
+    cli_svg_begin(g, 1400, 1010);
+    fprintf(g, "<text x=\"700\" y=\"1000\" text-anchor=\"middle\">strip loads about a = -0.4: exact "
+               "oscillating airfoil (aeroel_possio, lines) and aeroel's finite-state model (markers)</text>\n");
+    for (im = 0; im < NMACH; im++)
+        for (j = 0; j < 4; j++) {
+            char t[128];
+            static const char *const nm[4] = {"Re, finite-state", "Re, exact", "Im, finite-state", "Im, exact"};
+            double lo = INFINITY, hi = -INFINITY;
+            memset(s, 0, sizeof s);
+            for (p = 0; p < 4; p++) {   /* markers first, the exact lines over them */
+                s[p].name = nm[p]; s[p].n = NK; s[p].x = k; s[p].stride = 1;
+                s[p].y = p % 2 == 0 ? fs[im][j][p / 2] : ex[im][j][p / 2];
+                s[p].dots = p % 2 == 0 ? 1 : 0;
+                s[p].colour = p < 2 ? 1 : 2;      /* Re blue, Im red */
+            }
+            for (p = 0; p < 2; p++)
+                for (i = 0; i < NK; i++) {
+                    if (ex[im][j][p][i] < lo) lo = ex[im][j][p][i];
+                    if (ex[im][j][p][i] > hi) hi = ex[im][j][p][i];
+                }
+            if (lo > 0.0) lo = 0.0;
+            if (hi < 0.0) hi = 0.0;
+            snprintf(t, sizeof t, "M = %.1f: %s", machs[im], tf[j]);
+            /* headroom above the data for the legend */
+            cli_svg_panel(g, 350.0 * j, 325.0 * im + 5.0, 350, 320, t, "reduced frequency k = w b / U",
+                          j < 2 ? "C_L = L / (q 2b)" : "C_M = M / (q 4b^2)", 4, s, NAN, hi + 0.7 * (hi - lo), 0.0);
+        }
+    cli_svg_end(g);
+    return fclose(g) != 0;
+}
+
 int main(int argc, char **argv)
 {
     const char *fig, *dir;
     int i;
     if (argc < 3 || !strcmp(argv[1], "--help")) {
-        fprintf(argc < 3 ? stderr : stdout, "usage: plots fig3|fig5|fig6|fig13|fig14|fig15 OUTDIR [--wings DIR]\n");
+        fprintf(argc < 3 ? stderr : stdout, "usage: plots fig3|fig5|fig6|fig13|fig14|fig15|loads OUTDIR [--wings DIR]\n");
         return argc < 3 ? 2 : 0;
     }
     fig = argv[1];
@@ -241,6 +320,7 @@ int main(int argc, char **argv)
     if (!strcmp(fig, "fig13")) return fig13(dir);
     if (!strcmp(fig, "fig14")) return sweep_fig(dir, fig, 1, 0);
     if (!strcmp(fig, "fig15")) return sweep_fig(dir, fig, 1, 1);
+    if (!strcmp(fig, "loads")) return loads(dir);
     fprintf(stderr, "plots: unknown figure '%s'\n", cli_show(fig));
     return 2;
 }

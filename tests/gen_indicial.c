@@ -15,6 +15,7 @@
 #include <stdio.h>
 #define AEROEL_IMPLEMENTATION
 #include "../aeroel.h"
+#define FIT_POLE_SEARCH
 #include "indicial_fit.h"
 
 #define GEN_NM 35              /* Mach numbers 0.075, 0.1, ..., 0.925 (the ends: neighbours

@@ -19,7 +19,8 @@
  * towards its minimax; the poles are found by Nelder-Mead on the largest
  * error, continued in Mach number from a start found by random search.
  *
- * Everything is static; include it in one file. */
+ * Everything is static; include it in one file. The pole search (used by
+ * the generator only) needs FIT_POLE_SEARCH defined before the include. */
 #ifndef AEROEL_INDICIAL_FIT_H
 #define AEROEL_INDICIAL_FIT_H
 #include <math.h>
@@ -290,6 +291,7 @@ static double fit_residues(const fit_data *d, fit_model *m, double *worst_all)
     return worst;
 }
 
+#ifdef FIT_POLE_SEARCH   /* the generator's part */
 /* parameter vector <-> poles: real poles ordered, each at least 1.5 times
  * the previous; pairs by log s, log w */
 static int fit_npar(const fit_model *m) { return m->nr + 2 * m->nc; }
@@ -401,5 +403,7 @@ static double fit_poles(const fit_data *d, fit_model *m, int iters, double step)
     }
     return fit_objective(d, m, x);
 }
+
+#endif /* FIT_POLE_SEARCH */
 
 #endif
