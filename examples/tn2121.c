@@ -265,11 +265,24 @@ int main(int argc, char **argv)
         double wA, wB, mA, mB;
         mA = table(dir, models[j], 0, 1, &wA, resA);
         mB = table(dir, models[j], 1, !quick, &wB, resB);
-        printf("\nstiffness reading (%s): GJ first: median |f error| %.1f %%, largest %.1f %%; "
-               "EI first: median %.1f %%, largest %.1f %%\n",
-               cli_aero_name(models[j]), mA, wA, mB, wB);
-        printf("  -> the flutter frequencies support the %s reading.\n",
-               (mA == mA && (!(mB == mB) || mA < mB)) ? "GJ-first (EI = second column)" : "EI-first (GJ = second column)");
+        /* a reading is implausible on a wing that needs more than 1.3
+           kg/m^3 (the tunnel ran air at or below atmospheric density) or
+           finds no match (unstable already at vanishing density) */
+        {
+            int bad[2] = {0, 0}, i, gjfirst;
+            for (i = 0; i < NW; i++) {
+                if (!resA[i].ok || resA[i].rho > 1.3) bad[0]++;
+                if (!resB[i].ok || resB[i].rho > 1.3) bad[1]++;
+            }
+            printf("\nstiffness reading (%s), |f error| median and largest; wings needing\n"
+                   "rho* > 1.3 kg/m^3 or unmatched (unstable at vanishing density):\n"
+                   "  GJ first: %.1f %%, %.1f %%, %d wings;  EI first: %.1f %%, %.1f %%, %d wings\n",
+                   cli_aero_name(models[j]), mA, wA, bad[0], mB, wB, bad[1]);
+            gjfirst = bad[0] != bad[1] ? bad[0] < bad[1] : (mA == mA && (!(mB == mB) || mA < mB));
+            printf("  -> the %s reading fits better (plausible densities first,\n"
+                   "     then the median frequency error).\n",
+                   gjfirst ? "GJ-first (EI = second column)" : "EI-first (GJ = second column)");
+        }
     }
     return 0;
 }

@@ -190,6 +190,17 @@ if [ -f "$f" ]; then
     "$AEROEL" flutter "$f" --aero incompressible >"$T/o" 2>"$T/e"
     check "goland incompressible flutter near 137 m/s" \
         awk '$1 == "speed" { exit !($3 > 130 && $3 < 145) }' "$T/o"
+    # the p-k method with the exact loads: Theodorsen's 136.95 m/s, then
+    # Possio's 137.3 m/s compressible
+    "$AEROEL" flutter "$f" --method pk --aero incompressible >"$T/o" 2>"$T/e"
+    check "goland p-k, Theodorsen: 136.95 m/s" awk '$1 == "speed" { exit !($3 > 136.5 && $3 < 137.4) }' "$T/o"
+    check "goland p-k: method = pk" grep -q "^method = pk" "$T/o"
+    "$AEROEL" flutter "$f" --method pk --aero compressible >"$T/o" 2>"$T/e"
+    check "goland p-k, Possio: 137.3 m/s" awk '$1 == "speed" { exit !($3 > 136.9 && $3 < 137.7) }' "$T/o"
+    run "$T/o" "$T/e" flutter "$f" --method bogus; rc=$?
+    check "--method bogus is a usage error" [ $rc -eq 2 ]
+    run "$T/o" "$T/e" modes "$f" --method pk; rc=$?
+    check "--method on modes is a usage error" [ $rc -eq 2 ]
 fi
 f="$WINGS/table1_beam.ini"
 if [ -f "$f" ]; then
