@@ -3907,16 +3907,21 @@ static int aeroel__growth(aeroel_aeroelastic *ae, const aeroel_flow *f, double *
                           double *wr, double *wi, double *g, double *tol)
 {
     int ns = ae->nstate, i, s_, k = 0;
-    double nrm = 0.0;
+    double rho = 0.0;
     if ((s_ = aeroel_state_matrix(ae, f, A, ns)) != AEROEL_OK) return s_;
-    for (i = 0; i < ns * ns; i++) nrm += A[i] * A[i];
     if ((s_ = aeroel_eigvals(ns, A, ns, wr, wi)) != AEROEL_OK) return s_;
-    for (i = 1; i < ns; i++)
+    for (i = 0; i < ns; i++) {
+        double m = sqrt(wr[i] * wr[i] + wi[i] * wi[i]);
+        if (m > rho) rho = m;
         if (wr[i] > wr[k]) k = i;
+    }
     *g = wr[k];
-    /* real parts below this are round-off of the eigensolver (backward
-     * error ~ eps ||A||), not damping */
-    *tol = 1e-13 * sqrt(nrm);
+    /* real parts below this are round-off of the eigensolver: its backward
+     * error is ~ eps ||B|| for the balanced matrix B, whose norm is of the
+     * order of the spectral radius (the stiffest mode's omega), not of
+     * ||A||_F ~ omega^2, which would grow with the number of functions and
+     * hide a real crossing (issue 10) */
+    *tol = 1e-13 * rho;
     return AEROEL_OK;
 }
 

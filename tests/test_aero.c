@@ -266,11 +266,38 @@ static void test_pk(void)
     wing_close(&w);
 }
 
+/* the flutter boundary does not drift with the number of functions
+ * (issue 10): Goland, incompressible, N = 8 ... 64 */
+static void test_goland_convergence(void)
+{
+    static const int nn[7] = {8, 12, 16, 24, 32, 48, 64};
+    double m8 = 0.0;
+    aeroel_search so;
+    int i;
+    TEST_GROUP("Goland: the same flutter Mach number for N = 8 ... 64 functions");
+    memset(&so, 0, sizeof so);
+    so.skip_coalescence = 1;
+    so.tol = 1e-6;
+    for (i = 0; i < 7; i++) {
+        wingcase w;
+        aeroel_instability r;
+        CHECK_STATUS(goland(&w, AEROEL_AERO_INCOMPRESSIBLE, nn[i]), AEROEL_OK);
+        CHECK_STATUS(aeroel_stability(&w.ae, 1.225, 340.3, &so, &r), AEROEL_OK);
+        /* 1e-5: measured 0.404210 for every N (it drifted to 0.434 at N = 32
+           and found none from N = 48 with the old ||A||_F threshold) */
+        CHECK(r.type == AEROEL_FLUTTER, "N = %d: flutter", nn[i]);
+        if (i == 0) m8 = r.mach;
+        else CHECK_ABS(r.mach, m8, 1e-5, "Goland M_f independent of N");
+        wing_close(&w);
+    }
+}
+
 void test_aero(void)
 {
     test_theodorsen();
     test_goland();
     test_pk();
+    test_goland_convergence();
     test_divergence();
     test_aero_errors();
 }

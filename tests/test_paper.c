@@ -154,6 +154,25 @@ static void test_fig13(void)
     aeroel_stability(&w.ae, RHO, SOS, NULL, &r2);
     CHECK_ABS(r2.mach, r.mach, 1e-3, "flutter Mach number changes < 1e-3 from N = 12 to 14");
     w5_close(&w);
+    /* no drift with N (issue 10): the unstable threshold follows the
+       spectral radius, not ||A||_F ~ omega_max^2, so the crossing is the
+       same for every converged N. Searched to dM = 1e-6; 1e-5: measured
+       0.5559136 (N = 12), 0.5559146 (16, 20), 0.5559140 (24) */
+    {
+        static const int nn[3] = {12, 16, 24};
+        double m12 = 0.0;
+        aeroel_search so;
+        memset(&so, 0, sizeof so);
+        so.skip_coalescence = 1;
+        so.tol = 1e-6;
+        for (i = 0; i < 3; i++) {
+            w5_open(&w, -70, -0.45, 0, AEROEL_AERO_COMPRESSIBLE, 0, nn[i]);
+            CHECK_STATUS(aeroel_stability(&w.ae, RHO, SOS, &so, &r2), AEROEL_OK);
+            if (i == 0) m12 = r2.mach;
+            else CHECK_ABS(r2.mach, m12, 1e-5, "Fig. 13 wing: the same M_f for N = 12, 16, 24");
+            w5_close(&w);
+        }
+    }
     /* the default lag-field resolution against the exact one (n + 2) */
     {
         aeroel_wing wg;
