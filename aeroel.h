@@ -2307,6 +2307,17 @@ AEROEL_DEF int aeroel_possio(double mach, double k, double a, int nterms, double
     return AEROEL_OK;
 }
 
+/* F_c, F_cM, F_cq, F_cMq from the loads of the two downwash shapes:
+ * alpha is w/U = -1, Q is w/U = -(x + 1)/2; lift / (2 pi) and the LE
+ * moment -(1/2) int Dp (x + 1) dx / (2 pi) */
+static void aeroel__possio_to_indicial(const aeroel__cx r[4], aeroel__cx f[4])
+{
+    f[0] = aeroel__cxs(r[0], -1.0 / (2.0 * AEROEL__PI));
+    f[1] = aeroel__cxs(aeroel__cxadd(r[1], r[0]), 0.25 / AEROEL__PI);
+    f[2] = aeroel__cxs(aeroel__cxadd(r[0], r[2]), -0.25 / AEROEL__PI);
+    f[3] = aeroel__cxs(aeroel__cxadd(aeroel__cxadd(r[0], r[1]), aeroel__cxadd(r[2], r[3])), 0.125 / AEROEL__PI);
+}
+
 AEROEL_DEF int aeroel_possio_indicial(double mach, double k, int nterms, double F[8])
 {
     aeroel__cx r[4], f[4];
@@ -2314,12 +2325,7 @@ AEROEL_DEF int aeroel_possio_indicial(double mach, double k, int nterms, double 
     if (!F) return AEROEL_ERR_NULL;
     if ((st = aeroel__possio_check(mach, k, nterms)) != AEROEL_OK) return st;
     if ((st = aeroel__possio_solve(mach, k, nterms, r)) != AEROEL_OK) return st;
-    /* alpha: w/U = -1; Q: w/U = -(x + 1)/2. Lift / (2 pi), LE moment
-     * -(1/2) int Dp (x + 1) dx / (2 pi) */
-    f[0] = aeroel__cxs(r[0], -1.0 / (2.0 * AEROEL__PI));
-    f[1] = aeroel__cxs(aeroel__cxadd(r[1], r[0]), 0.25 / AEROEL__PI);
-    f[2] = aeroel__cxs(aeroel__cxadd(r[0], r[2]), -0.25 / AEROEL__PI);
-    f[3] = aeroel__cxs(aeroel__cxadd(aeroel__cxadd(r[0], r[1]), aeroel__cxadd(r[2], r[3])), 0.125 / AEROEL__PI);
+    aeroel__possio_to_indicial(r, f);
     for (i = 0; i < 4; i++) { F[2 * i] = f[i].re; F[2 * i + 1] = f[i].im; }
     return AEROEL_OK;
 }
@@ -4423,11 +4429,8 @@ static int aeroel__pk_aero(const aeroel_aeroelastic *ae, const aeroel_flow *f, d
             ? cla * beta / (2.0 * AEROEL__PI) : cla / (2.0 * AEROEL__PI);
     k = w * b / Un;
     if ((st = aeroel__possio_solve(mi, k, 0, r)) != AEROEL_OK) return st;
-    /* F_c, F_cM, F_cq, F_cMq (as aeroel_possio_indicial), then Eq. 18 */
-    F[0] = aeroel__cxs(r[0], -1.0 / (2.0 * AEROEL__PI));
-    F[1] = aeroel__cxs(aeroel__cxadd(r[1], r[0]), 0.25 / AEROEL__PI);
-    F[2] = aeroel__cxs(aeroel__cxadd(r[0], r[2]), -0.25 / AEROEL__PI);
-    F[3] = aeroel__cxs(aeroel__cxadd(aeroel__cxadd(r[0], r[1]), aeroel__cxadd(r[2], r[3])), 0.125 / AEROEL__PI);
+    /* F_c, F_cM, F_cq, F_cMq, then Eq. 18 */
+    aeroel__possio_to_indicial(r, F);
     Fr[0] = F[0];
     Fr[1] = aeroel__cxadd(F[1], aeroel__cxs(F[0], h));
     Fr[2] = aeroel__cxsub(F[2], aeroel__cxs(F[0], h));
