@@ -2377,6 +2377,8 @@ typedef struct aeroel__loads {
     double ku[2][4], du[2][4];
     double pole[AEROEL_MAX_LAGS];   /* b_i */
     double cpl[AEROEL_MAX_LAGS];    /* +w, -w or 0 */
+    double tip[2][2];               /* point load at a forward-swept tip:
+                                       (L, T)(L) = tip (v0_t, phi_t)(L) */
     double rate;                    /* U_n / b */
     int ninput, nlag;
 } aeroel__loads;
@@ -2513,6 +2515,23 @@ static int aeroel__load_coeffs(const aeroel_wing *w, double length, const aeroel
         ld->k[1][AEROEL__CPP] += -mass * 0.5 * Un * b * Un * tl;
         ld->m[1][AEROEL__CP] += -mass * b * b * (0.125 + a * a);
         ld->d[1][AEROEL__CPP] += -mass * b * b * (0.125 + a * a) * Un * tl;
+        /* The V = U_n tan(L) terms above are the spanwise flux -V dp/dz of
+         * the apparent-mass momentum p = m_a (v0_t + a b phi_t) and angular
+         * momentum m_a (a b v0_t + b^2 (1/8 + a^2) phi_t) (V: spanwise
+         * velocity, outboard for aft sweep). Over the span they carry
+         * (V m_a / 2) p-weighted kinetic energy out through the tip: damping
+         * for V > 0, a source for V < 0, where the air flows in at the tip.
+         * That air arrives undisturbed and takes up p there at the rate
+         * |V| p: a point load -|V| p(L) on the wing, which turns the tip term
+         * into (|V| m_a / 2)(...) >= 0 for either sign of the sweep. Without
+         * it the highest Galerkin modes of a forward-swept wing flutter at
+         * any airspeed (issue 10). The root needs no such term: p(0) = 0. */
+        if (tl < 0.0) {
+            double V = Un * tl;
+            ld->tip[0][0] = mass * V;
+            ld->tip[0][1] = ld->tip[1][0] = mass * V * a * b;
+            ld->tip[1][1] = mass * V * b * b * (0.125 + a * a);
+        }
         for (i = 0; i < AEROEL__WAGNER_LAGS; i++) {
             ld->pole[i] = aeroel__wagner_b[i];
             ld->e[0][0][i] = pre * aeroel__wagner_a[i] * aeroel__wagner_b[i];
@@ -2693,6 +2712,28 @@ static void aeroel__chol_solve(int nd, const double *L, double *R, int nc, int l
     }
 }
 
+/* C -= the generalised tip load of aeroel__loads.tip: C_ij -= N_t,i(L) tip[t][c] N_c,j(L) */
+static void aeroel__tip_damping(const aeroel_structure *st, const aeroel__loads *ld, double *C)
+{
+    double fv[AEROEL_MAX_FUNCS], fp[AEROEL_MAX_FUNCS], *tv;
+    double Nt[2][3 * AEROEL_MAX_FUNCS];
+    int nd = st->ndof, n = st->nfun, i, j, t, c, k;
+    memset(Nt, 0, sizeof Nt);
+    aeroel_basis_eval(st->basis_v, n, st->length, st->length, fv, NULL, NULL);
+    aeroel_basis_eval(st->basis_phi, n, st->length, st->length, fp, NULL, NULL);
+    for (k = 0; k < n; k++) { Nt[0][st->off_v + k] = fv[k]; Nt[1][st->off_phi + k] = fp[k]; }
+    for (t = 0; t < 2; t++)
+        for (c = 0; c < 2; c++) {
+            double g = ld->tip[t][c];
+            tv = Nt[c];
+            for (i = 0; i < nd; i++) {
+                double gi = g * Nt[t][i];
+                if (gi != 0.0)
+                    for (j = 0; j < nd; j++) C[(size_t)i * nd + j] -= gi * tv[j];
+            }
+        }
+}
+
 /* Eq. 59-62: (M_s - F_m) q_tt + (-F_d) q_t + (K_s - F_k) q = E W, with
  * F_x = sum_c x[0][c] S[v0][c] + x[1][c] S[phi][c] the generalised
  * aerodynamic forces int (L N_v0 + T N_phi) dz, and the lag fields
@@ -2735,6 +2776,7 @@ AEROEL_DEF int aeroel_state_matrix(aeroel_aeroelastic *ae, const aeroel_flow *fl
                 Mt[i] -= mm * Stc[i];
             }
         }
+    if (ld.tip[0][0] != 0.0) aeroel__tip_damping(st, &ld, Ct);
     /* E: column (g, i, m) = e[0][g][i] P_v0[:, m] + e[1][g][i] P_phi[:, m] */
     for (j = 0; j < nd; j++)
         for (g = 0; g < ld.ninput; g++)
@@ -4455,6 +4497,17 @@ static int aeroel__pk_aero(const aeroel_aeroelastic *ae, const aeroel_flow *f, d
                 Qa[x].im += cf[t][j].im * S[x];
             }
         }
+    if (wg->model == AEROEL_AERO_INCOMPRESSIBLE && tl < 0.0) {
+        /* the apparent-mass load at a forward-swept tip (aeroel__load_coeffs) */
+        aeroel__loads ld;
+        double *C = (double *)AEROEL_MALLOC(sizeof(double) * nn);
+        if (!C) return AEROEL_ERR_NOMEM;
+        if ((st = aeroel__load_coeffs(wg, ae->st->length, f, &ld)) != AEROEL_OK) { AEROEL_FREE(C); return st; }
+        memset(C, 0, sizeof(double) * nn);
+        aeroel__tip_damping(ae->st, &ld, C);
+        for (x = 0; x < nn; x++) Qa[x].im -= w * C[x];
+        AEROEL_FREE(C);
+    }
     for (i = 0; i < (int)nn; i++)
         if (!aeroel__finite(Qa[i].re) || !aeroel__finite(Qa[i].im)) return AEROEL_ERR_NONFINITE;
     return AEROEL_OK;

@@ -292,12 +292,82 @@ static void test_goland_convergence(void)
     }
 }
 
+/* issue 10, item 1: the incompressible model of a forward-swept wing. The
+ * spanwise flux of the apparent-mass momentum used to feed energy into the
+ * highest Galerkin modes through the tip (Goland at -5 deg: "flutter" at
+ * M = 0.05, 149152 rad/s); with the load of the air entering at the tip
+ * (aeroel.h, aeroel__load_coeffs) every mode is damped at low speed, the
+ * boundary converges in n and agrees with p-k on Theodorsen's loads. */
+static void test_forward_sweep(void)
+{
+    static const double sweeps[5] = {-5, -10, -20, -30, -45};
+    static const int nn[4] = {6, 12, 16, 24};
+    aeroel_search so;
+    int i, j;
+    TEST_GROUP("forward sweep, incompressible: no spurious flutter, state space against p-k");
+    memset(&so, 0, sizeof so);
+    so.skip_coalescence = 1;
+    for (i = 0; i < 5; i++) {
+        wingcase w;
+        aeroel_instability rs, rp;
+        double g, mwant = 0.0;
+        for (j = 0; j < 4; j++) {
+            CHECK_STATUS(wing_open(&w, 9.77e6, 0.987e6, 35.71, 8.64, 0.2, 0.9144, 6.096, -0.34, sweeps[i],
+                                   AEROEL_AERO_INCOMPRESSIBLE, AEROEL_SLOPE_2D, nn[j]), AEROEL_OK);
+            /* vanishing density: every eigenvalue damped at M = 0.05 and 0.5
+               (the aerodynamic damping scales with rho; the spurious growth
+               was +0.63 1/s at M = 0.05 at sea level, proportional to U) */
+            {
+                int ns = w.ae.nstate, k, im;
+                double *A = (double *)malloc(sizeof(double) * ((size_t)ns * ns + 2 * ns)), *wr = A + (size_t)ns * ns;
+                aeroel_flow f = {1e-4, 340.3, 0.05};
+                g = -INFINITY;
+                for (im = 0; im < 2; im++) {
+                    f.mach = im == 0 ? 0.05 : 0.5;
+                    if (aeroel_state_matrix(&w.ae, &f, A, ns) || aeroel_eigvals(ns, A, ns, wr, wr + ns)) { g = NAN; break; }
+                    for (k = 0; k < ns; k++) if (wr[k] > g) g = wr[k];
+                }
+                free(A);
+                CHECK(g < 0.0, "sweep %g, n = %d, rho = 1e-4: max Re lambda = %g at M 0.05/0.5", sweeps[i], nn[j], g);
+            }
+            CHECK_STATUS(aeroel_stability(&w.ae, 1.225, 340.3, &so, &rs), AEROEL_OK);
+            CHECK(rs.type != AEROEL_FLUTTER || rs.frequency < 100.0,
+                  "sweep %g, n = %d: flutter of a low mode (%g rad/s at M = %g)", sweeps[i], nn[j], rs.frequency, rs.mach);
+            if (j == 1) mwant = rs.mach;
+            /* 1e-3: the converged boundary (n = 6 is within 2e-4 of n = 24) */
+            if (j > 1) CHECK_ABS(rs.mach, mwant, 1e-3, "forward sweep: M_f converged in n");
+            if (j == 1) {
+                CHECK_STATUS(aeroel_flutter_pk(&w.ae, 1.225, 340.3, &so, &rp), AEROEL_OK);
+                if (rs.type == AEROEL_FLUTTER) {
+                    /* 1 %: as for the unswept wing (the Wagner fit against
+                       Theodorsen's C(k), test_theodorsen) */
+                    CHECK(rp.type == AEROEL_FLUTTER, "sweep %g: p-k flutter too", sweeps[i]);
+                    CHECK_REL(rs.speed, rp.speed, 0.01, "forward sweep: state space against p-k (Theodorsen)");
+                    CHECK_REL(rs.frequency, rp.frequency, 0.02, "forward sweep: flutter frequency against p-k");
+                } else {
+                    /* the p-k search follows flutter only: divergence comes first */
+                    double md, ud;
+                    CHECK(rs.type == AEROEL_DIVERGENCE, "sweep %g: divergence", sweeps[i]);
+                    CHECK_STATUS(aeroel_divergence(&w.ae, 1.225, 340.3, &md, &ud), AEROEL_OK);
+                    CHECK_REL(rs.mach, md, 1e-3, "forward sweep: divergence of the search against the static one");
+                    CHECK(rp.type == AEROEL_STABLE || rp.mach > rs.mach, "p-k: no flutter below the divergence");
+                }
+                printf("   sweep %+4.0f: state space %-10s M %.4f %7.2f m/s %6.2f rad/s | p-k %.2f m/s %6.2f rad/s\n",
+                       sweeps[i], rs.type == AEROEL_FLUTTER ? "flutter" : "divergence", rs.mach, rs.speed,
+                       rs.frequency, rp.speed, rp.frequency);
+            }
+            wing_close(&w);
+        }
+    }
+}
+
 void test_aero(void)
 {
     test_theodorsen();
     test_goland();
     test_pk();
     test_goland_convergence();
+    test_forward_sweep();
     test_divergence();
     test_aero_errors();
 }
