@@ -606,6 +606,22 @@ typedef struct aeroel_instability {
                                    (the last one with eigenvectors) */
     int nclassify;              /* eigen-decompositions of the coalescence
                                    tracking (0 when skipped) */
+    int at_start;               /* 1: already unstable at mach_from, the
+                                   lowest Mach number searched: the answer
+                                   is "unstable from the start", not a
+                                   boundary (check the input) */
+    double eig_re, eig_im;      /* the critical eigenvalue (1/s, rad/s) at the
+                                   unstable end of the refined bracket */
+    int branch;                 /* convergence guard: the natural mode
+                                   (1-based, ascending frequency) that carries
+                                   the largest mass-weighted share of the
+                                   critical eigenvector's displacements */
+    double branch_share;        /* that share, 0..1 */
+    int resolved;               /* 1: branch lies in the lower half of the
+                                   ndof discrete modes, which n functions per
+                                   field represent well; 0: the instability
+                                   is of a mode the basis does not resolve,
+                                   not a converged result (raise n) */
 } aeroel_instability;
 
 /* The first instability along the Mach path at fixed density and speed of
@@ -614,6 +630,17 @@ typedef struct aeroel_instability {
  * mach_from is reported at mach_from. */
 AEROEL_DEF int aeroel_stability(aeroel_aeroelastic *ae, double density, double speed_of_sound,
                                 const aeroel_search *o, aeroel_instability *res);
+
+/* The critical eigenvector of a result of aeroel_stability (flutter or
+ * divergence; the same density and speed of sound), recomputed at res->mach:
+ * lambda[0..1] the eigenvalue nearest (0, res->frequency), xr and xi (nstate
+ * each; xi may be NULL for divergence) the state vector [q, q_t, lag states],
+ * scaled so that its largest displacement component is 1 (real). The mode
+ * shape along the span is aeroel_structure_fields() of the first ndof entries
+ * of xr and of xi. AEROEL_ERR_VALUE for a stable result. */
+AEROEL_DEF int aeroel_critical_mode(aeroel_aeroelastic *ae, double density, double speed_of_sound,
+                                    const aeroel_instability *res, double lambda[2], double *xr,
+                                    double *xi);
 
 /* V-g data: for each of nmach Mach numbers and each of nmodes tracked modes,
  * the eigenvalue sigma + i omega (sigma, omega: nmach x nmodes, row-major).
@@ -3990,6 +4017,41 @@ static void aeroel__vec_shares(const aeroel_structure *st, const double *v, int 
     for (k = 0; k < 3; k++) share[k] = tot > 0.0 ? (pr[k] + pi[k]) / tot : 0.0;
 }
 
+/* The convergence guard of aeroel_instability: the natural mode with the
+ * largest share |phi_k^T M q|^2 / (q^H M q) of the displacements q of
+ * column j of v (j, j+1 for a complex vector). */
+static int aeroel__branch(const aeroel_structure *st, const double *v, int ldv, int j, int cplx,
+                          aeroel_instability *res)
+{
+    aeroel_modes md;
+    double ur[3 * AEROEL_MAX_FUNCS], ui[3 * AEROEL_MAX_FUNCS], tot = 0.0, best = -1.0;
+    int nd = st->ndof, i, k, s_;
+    if ((s_ = aeroel_modes_compute(st, &md)) != AEROEL_OK) return s_;
+    for (i = 0; i < nd; i++) {          /* u = M q */
+        double a = 0.0, b = 0.0;
+        for (k = 0; k < nd; k++) {
+            a += st->M[(size_t)i * nd + k] * v[(size_t)k * ldv + j];
+            if (cplx) b += st->M[(size_t)i * nd + k] * v[(size_t)k * ldv + j + 1];
+        }
+        ur[i] = a; ui[i] = b;
+    }
+    res->branch = 1;
+    for (k = 0; k < nd; k++) {          /* the modes are M-orthonormal */
+        double cr = 0.0, ci = 0.0, e;
+        for (i = 0; i < nd; i++) {
+            cr += md.shapes[(size_t)i * nd + k] * ur[i];
+            ci += md.shapes[(size_t)i * nd + k] * ui[i];
+        }
+        e = cr * cr + ci * ci;
+        tot += e;
+        if (e > best) { best = e; res->branch = k + 1; }
+    }
+    res->branch_share = tot > 0.0 ? best / tot : 0.0;
+    res->resolved = 2 * res->branch <= nd;
+    aeroel_modes_free(&md);
+    return AEROEL_OK;
+}
+
 /* index of the eigenvalue (wi >= 0) nearest to zr + i zi */
 static int aeroel__nearest(int n, const double *wr, const double *wi, double zr, double zi)
 {
@@ -4157,7 +4219,11 @@ AEROEL_DEF int aeroel_stability(aeroel_aeroelastic *ae, double density, double s
     if (res->mach < ml || res->mach > mu) res->mach = mu;
     res->speed = res->mach * speed_of_sound;
     res->frequency = fabs(wi[k]);
+    res->at_start = ml >= mu;
+    res->eig_re = wr[k];
+    res->eig_im = fabs(wi[k]);
     aeroel__vec_shares(ae->st, V, ns, k, wi[k] != 0.0, res->share);
+    if ((s_ = aeroel__branch(ae->st, V, ns, k, wi[k] != 0.0, res)) != AEROEL_OK) goto done;
     if (wi[k] == 0.0) {
         res->type = AEROEL_DIVERGENCE;
         /* named by what drives it: the twist in the angle of attack
@@ -4183,6 +4249,43 @@ AEROEL_DEF int aeroel_stability(aeroel_aeroelastic *ae, double density, double s
             strcpy(res->code, res->coalescence ? "TD" : "PT");
         else
             strcpy(res->code, res->coalescence ? "BD" : "PB");
+    }
+done:
+    AEROEL_FREE(A);
+    return s_;
+}
+
+AEROEL_DEF int aeroel_critical_mode(aeroel_aeroelastic *ae, double density, double speed_of_sound,
+                                    const aeroel_instability *res, double lambda[2], double *xr,
+                                    double *xi)
+{
+    aeroel_flow f;
+    double *A, *V, *wr, *wi, pr = 0.0, pi = 0.0, pm = -1.0;
+    int ns, k, i, s_;
+    if (!ae || !ae->mem || !res || !lambda || !xr) return AEROEL_ERR_NULL;
+    if (res->type != AEROEL_FLUTTER && res->type != AEROEL_DIVERGENCE) return AEROEL_ERR_VALUE;
+    if (res->type == AEROEL_FLUTTER && !xi) return AEROEL_ERR_NULL;
+    f.density = density; f.speed_of_sound = speed_of_sound; f.mach = res->mach;
+    if ((s_ = aeroel__check_flow(ae, &f)) != AEROEL_OK) return s_;
+    if (!aeroel__finite(res->frequency) || res->frequency < 0.0) return AEROEL_ERR_VALUE;
+    ns = ae->nstate;
+    A = (double *)AEROEL_MALLOC(sizeof(double) * ((size_t)2 * ns * ns + 2 * (size_t)ns));
+    if (!A) return AEROEL_ERR_NOMEM;
+    V = A + (size_t)ns * ns; wr = V + (size_t)ns * ns; wi = wr + ns;
+    if ((s_ = aeroel_state_matrix(ae, &f, A, ns)) != AEROEL_OK) goto done;
+    if ((s_ = aeroel_eig(ns, A, ns, wr, wi, V, ns)) != AEROEL_OK) goto done;
+    k = aeroel__nearest(ns, wr, wi, 0.0, res->type == AEROEL_FLUTTER ? res->frequency : 0.0);
+    lambda[0] = wr[k];
+    lambda[1] = wi[k];
+    for (i = 0; i < ae->ndof; i++) {     /* the largest displacement component */
+        double a = V[(size_t)i * ns + k], b = wi[k] != 0.0 ? V[(size_t)i * ns + k + 1] : 0.0;
+        if (a * a + b * b > pm) { pm = a * a + b * b; pr = a; pi = b; }
+    }
+    if (!(pm > 0.0)) { s_ = AEROEL_ERR_SINGULAR; goto done; }
+    for (i = 0; i < ns; i++) {           /* x / (pr + i pi) */
+        double a = V[(size_t)i * ns + k], b = wi[k] != 0.0 ? V[(size_t)i * ns + k + 1] : 0.0;
+        xr[i] = (a * pr + b * pi) / pm;
+        if (xi) xi[i] = (b * pr - a * pi) / pm;
     }
 done:
     AEROEL_FREE(A);
@@ -4629,6 +4732,7 @@ AEROEL_DEF int aeroel_flutter_pk(aeroel_aeroelastic *ae, double density, double 
     if (found < 0) { res->type = AEROEL_STABLE; goto done; }
     if (k == 0) {                      /* unstable at the start of the path */
         res->mach = m;
+        res->at_start = 1;
     } else {
         /* Illinois false position on Re p of the branch, warm-started from
            the stable end; every other step a bisection if it stalls */
@@ -4664,7 +4768,10 @@ AEROEL_DEF int aeroel_flutter_pk(aeroel_aeroelastic *ae, double density, double 
         double v[2 * 3 * AEROEL_MAX_FUNCS];
         for (i = 0; i < nd; i++) { v[2 * i] = xb[(size_t)found * nd + i].re; v[2 * i + 1] = xb[(size_t)found * nd + i].im; }
         aeroel__vec_shares(ae->st, v, 2, 0, 1, res->share);
+        if ((s_ = aeroel__branch(ae->st, v, 2, 0, 1, res)) != AEROEL_OK) goto done;
     }
+    res->eig_re = pb[found].re;
+    res->eig_im = fabs(pb[found].im);
     strcpy(res->code, res->share[1] >= res->share[0] + res->share[2] ? "PT" : "PB");
 done:
     AEROEL_FREE(mem);

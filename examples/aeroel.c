@@ -64,7 +64,7 @@ static void help_main(FILE *f)
             "commands:\n"
             "  modes FILE [--count K]            natural modes: mode,omega_rad_s,freq_hz,type\n"
             "  flutter FILE [--from M0] [--to M1] [--step DM] [--method state|pk]\n"
-            "                                    first instability: type, mach, speed, frequency, mode\n"
+            "               [--shape CSV]        first instability: type, mach, speed, mode\n"
             "  divergence FILE                   static divergence: speed, mach\n"
             "  vg FILE [--from M0] [--to M1] [--steps N] [--modes K] [--svg PATH]\n"
             "                                    mach,speed,mode,sigma,omega_rad_s,zeta\n"
@@ -91,7 +91,7 @@ static void help_command(const char *cmd)
                "bending-twist coupling a37 mixes them.\n", prog);
     else if (!strcmp(cmd, "flutter"))
         printf("usage: %s flutter FILE [--from M0] [--to M1] [--step DM] [--method state|pk]\n"
-               "                [--aero MODEL]\n"
+               "                [--shape CSV] [--aero MODEL]\n"
                "Raises the Mach number from M0 (default 0.05) to M1 (default 0.95; 0.9, the\n"
                "fit's limit, when compressible) in steps DM\n"
                "(default 0.05) at the [flow] density and speed of sound, and refines the first\n"
@@ -103,6 +103,15 @@ static void help_command(const char *cmd)
                "  speed_of_sound and aero. With no instability in range: type = none and\n"
                "  mach = speed = inf. With aero = none the structure alone cannot flutter:\n"
                "  type = none and a note line.\n"
+               "  branch = K of N: the natural mode that dominates the unstable eigenvector;\n"
+               "  resolved = no when K is in the upper half of the N discrete modes, which\n"
+               "  the Galerkin basis does not converge: raise [model] modes.\n"
+               "  An instability already present at M0 is reported with a note: it is not\n"
+               "  a boundary (check the input, e.g. moduli in GPa instead of Pa).\n"
+               "--shape CSV: the unstable mode along the span (state space), columns\n"
+               "  z_m,v0_re,v0_im,phi_re,phi_im,thetax_re,thetax_im (m, rad) at 41\n"
+               "  stations, scaled so that the larger of the tip deflection and the\n"
+               "  semichord times the tip twist is 1 (real).\n"
                "--method pk: the p-k method with the exact strip loads (Possio's oscillating\n"
                "  airfoil) instead of the state space with the finite-state loads: flutter\n"
                "  only, an independent check of the boundary (mode PB/PT).\n", prog);
@@ -150,7 +159,7 @@ static int usage(const char *fmt, const char *arg)
 
 /* ------------------------------------------------------------ options --- */
 typedef struct opts {
-    const char *cmd, *file, *svg, *init;
+    const char *cmd, *file, *svg, *init, *shape;
     int aero;                           /* -1 = the file's */
     int pk;                             /* flutter --method pk */
     double from, to, step, mach, time, dt;
@@ -223,6 +232,7 @@ static int parse_opts(int argc, char **argv, opts *o)
             else if (!strcmp(a, "--count")) { r = opt_int(a, v, 1, 3 * AEROEL_MAX_FUNCS, &o->count); o->has_count = 1; }
             else if (!strcmp(a, "--svg")) { if (!v || !*v) return usage("%s needs a path", a); o->svg = v; }
             else if (!strcmp(a, "--init")) { if (!v) return usage("%s needs a value", a); o->init = v; }
+            else if (!strcmp(a, "--shape")) { if (!v || !*v) return usage("%s needs a path", a); o->shape = v; }
             else return usage("unknown option '%s'", a);
             if (r) return r;
             i++;
@@ -242,6 +252,7 @@ static int parse_opts(int argc, char **argv, opts *o)
         if ((o->has_mach || o->has_time || o->has_dt || o->init) && !isre)
             return usage("--mach/--time/--dt/--init do not apply to '%s'", o->cmd);
         if (o->has_count && strcmp(o->cmd, "modes")) return usage("--count does not apply to '%s'", o->cmd);
+        if (o->shape && !isfl) return usage("--shape does not apply to '%s'", o->cmd);
     }
     return 0;
 }
@@ -292,6 +303,59 @@ static int cmd_modes(const opts *o, const cli_wing *w, cli_model *m)
 }
 
 /* ---------------------------------------------------------- flutter --- */
+/* flutter --shape: the critical mode along the span; -1000 after a message */
+static int write_shape(const char *path, aeroel_aeroelastic *ae, const cli_model *m, const aeroel_instability *r)
+{
+    double lam[2], *xr, *xi;
+    FILE *f;
+    int s, i;
+    if (r->type == AEROEL_STABLE) {
+        fprintf(stderr, "%s: --shape: no instability in range, no mode shape written\n", prog);
+        return -1000;
+    }
+    xr = (double *)malloc(sizeof(double) * 2 * (size_t)ae->nstate);
+    if (!xr) return AEROEL_ERR_NOMEM;
+    xi = xr + ae->nstate;
+    if ((s = aeroel_critical_mode(ae, m->density, m->speed_of_sound, r, lam, xr, xi)) != AEROEL_OK) {
+        free(xr);
+        return s;
+    }
+    if (!(f = fopen(path, "w"))) {
+        fprintf(stderr, "%s: --shape: cannot write '%s'\n", prog, cli_show(path));
+        free(xr);
+        return -1000;
+    }
+    {   /* scale: the larger of the tip deflection and b times the tip twist = 1 */
+        double a[7], b[7], cr, ci, c2, bs = m->wing.semichord;
+        aeroel_structure_fields(&m->st, xr, m->length, a);
+        aeroel_structure_fields(&m->st, xi, m->length, b);
+        if (hypot(a[0], b[0]) >= bs * hypot(a[3], b[3])) { cr = a[0]; ci = b[0]; }
+        else { cr = bs * a[3]; ci = bs * b[3]; }
+        c2 = cr * cr + ci * ci;
+        if (!(c2 > 0.0)) { cr = 1.0; ci = 0.0; c2 = 1.0; }
+        fprintf(f, "z_m,v0_re,v0_im,phi_re,phi_im,thetax_re,thetax_im\n");
+        for (i = 0; i <= 40; i++) {
+            double z = m->length * i / 40.0, y[3][2];
+            int j;
+            const int fld[3] = {0, 3, 2};
+            aeroel_structure_fields(&m->st, xr, z, a);
+            aeroel_structure_fields(&m->st, xi, z, b);
+            for (j = 0; j < 3; j++) {   /* (a + i b) / (cr + i ci) */
+                y[j][0] = (a[fld[j]] * cr + b[fld[j]] * ci) / c2;
+                y[j][1] = (b[fld[j]] * cr - a[fld[j]] * ci) / c2;
+            }
+            fprintf(f, "%.6g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", z, y[0][0], y[0][1], y[1][0], y[1][1],
+                    y[2][0], y[2][1]);
+        }
+    }
+    free(xr);
+    if (fclose(f) != 0) {
+        fprintf(stderr, "%s: --shape: error writing '%s'\n", prog, cli_show(path));
+        return -1000;
+    }
+    return AEROEL_OK;
+}
+
 static int cmd_flutter(const opts *o, const cli_wing *w, cli_model *m)
 {
     aeroel_aeroelastic ae;
@@ -315,7 +379,9 @@ static int cmd_flutter(const opts *o, const cli_wing *w, cli_model *m)
     if (cli_aero_init(w, m, &ae)) return 1;
     s = o->pk ? aeroel_flutter_pk(&ae, m->density, m->speed_of_sound, &sr, &r)
               : aeroel_stability(&ae, m->density, m->speed_of_sound, &sr, &r);
+    if (s == AEROEL_OK && o->shape) s = write_shape(o->shape, &ae, m, &r);
     aeroel_aeroelastic_free(&ae);
+    if (s == -1000) return 1;
     if (s != AEROEL_OK) return analysis_error(w, o->pk ? "the p-k flutter search" : "the stability search", s);
     if (r.type == AEROEL_STABLE)
         printf("type = none\nmach = inf\nspeed = inf\nfrequency = 0\nfrequency_hz = 0\nmode = -\n");
@@ -326,7 +392,16 @@ static int cmd_flutter(const opts *o, const cli_wing *w, cli_model *m)
     printf("density = %.6g\nspeed_of_sound = %.6g\naero = %s\n", m->density, m->speed_of_sound,
            cli_aero_name(m->wing.model));
     printf("method = %s\n", o->pk ? "pk" : "state-space");
-    if (r.type == AEROEL_STABLE) printf("note = no instability for %g <= M <= %g\n", sr.mach_from, sr.mach_to);
+    if (r.type == AEROEL_STABLE) {
+        printf("note = no instability for %g <= M <= %g\n", sr.mach_from, sr.mach_to);
+        return 0;
+    }
+    printf("branch = %d of %d\nresolved = %s\n", r.branch, m->st.ndof, r.resolved ? "yes" : "no");
+    if (r.at_start)
+        printf("note = unstable at the first Mach number searched (%g): check the input\n", sr.mach_from);
+    if (!r.resolved)
+        printf("note = the unstable mode is natural mode %d of %d, beyond what %d functions per field "
+               "resolve: not a converged result, raise [model] modes\n", r.branch, m->st.ndof, m->nfun);
     return 0;
 }
 

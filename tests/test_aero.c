@@ -361,6 +361,85 @@ static void test_forward_sweep(void)
     }
 }
 
+/* the critical eigenvector (issue 10): eigen-residual, the shares it
+ * reproduces, the convergence guard, "unstable from the start" */
+static void test_critical_mode(void)
+{
+    static const int models[2] = {AEROEL_AERO_INCOMPRESSIBLE, AEROEL_AERO_COMPRESSIBLE};
+    int im;
+    TEST_GROUP("critical mode: eigenvector, shares, convergence guard, unstable at the start");
+    for (im = 0; im < 3; im++) {
+        wingcase w;
+        aeroel_instability r;
+        aeroel_flow f;
+        double lam[2], *xr, *xi, *A, res = 0.0, nx = 0.0, sh[3], er[3], ei[3];
+        int ns, i, j;
+        /* im = 2: Goland swept -45 deg, which diverges first */
+        CHECK_STATUS(wing_open(&w, 9.77e6, 0.987e6, 35.71, 8.64, 0.2, 0.9144, 6.096, -0.34, im == 2 ? -45.0 : 0.0,
+                               models[im & 1], AEROEL_SLOPE_2D, 8), AEROEL_OK);
+        CHECK_STATUS(aeroel_stability(&w.ae, 1.225, 340.3, NULL, &r), AEROEL_OK);
+        CHECK(r.type == (im == 2 ? AEROEL_DIVERGENCE : AEROEL_FLUTTER), "case %d: type %d", im, r.type);
+        CHECK(!r.at_start, "a boundary, not unstable from the start");
+        CHECK(r.resolved && r.branch >= 1 && r.branch <= 6, "case %d: a resolved low branch (%d)", im, r.branch);
+        CHECK(r.branch_share > 0.5 && r.branch_share <= 1.0, "branch share %g", r.branch_share);
+        CHECK(r.eig_re > 0.0 && fabs(r.eig_im - r.frequency) <= 1e-3 * (r.frequency + 1.0),
+              "the critical eigenvalue is the unstable one at the bracket's end");
+        ns = w.ae.nstate;
+        xr = (double *)malloc(sizeof(double) * ((size_t)ns * ns + 2 * ns));
+        xi = xr + ns;
+        A = xi + ns;
+        CHECK_STATUS(aeroel_critical_mode(&w.ae, 1.225, 340.3, &r, lam, xr, xi), AEROEL_OK);
+        f.density = 1.225; f.speed_of_sound = 340.3; f.mach = r.mach;
+        CHECK_STATUS(aeroel_state_matrix(&w.ae, &f, A, ns), AEROEL_OK);
+        for (i = 0; i < ns; i++) {          /* (A - lambda) x */
+            double pr = -(lam[0] * xr[i] - lam[1] * xi[i]), pi = -(lam[0] * xi[i] + lam[1] * xr[i]);
+            for (j = 0; j < ns; j++) { pr += A[(size_t)i * ns + j] * xr[j]; pi += A[(size_t)i * ns + j] * xi[j]; }
+            res += pr * pr + pi * pi;
+            nx += xr[i] * xr[i] + xi[i] * xi[i];
+        }
+        {
+            double na = 0.0, eta;
+            for (i = 0; i < ns * ns; i++) na += A[i] * A[i];
+            res = sqrt(res / nx);
+            eta = res / sqrt(na);
+            /* backward error ||r|| / (||A||_F ||x||): the eigensolver's is a
+               few eps; 1e-12 leaves room for the normalisation */
+            CHECK(eta < 1e-12, "case %d: backward error %.2e", im, eta);
+            /* relative to the eigenvalue (flutter): the issue's 1e-10 */
+            if (im < 2) CHECK(res / hypot(lam[0], lam[1]) < 1e-10, "case %d: eigen-residual %.2e", im,
+                              res / hypot(lam[0], lam[1]));
+            res = im < 2 ? res / hypot(lam[0], lam[1]) : eta;
+        }
+        /* |Re lambda| at the refined crossing: the bracket is 1e-4 in M */
+        CHECK(fabs(lam[0]) < 1e-2 * (fabs(lam[1]) + 1.0), "case %d: Re lambda = %g at the crossing", im, lam[0]);
+        aeroel_structure_energy(&w.st, xr, er);
+        aeroel_structure_energy(&w.st, xi, ei);
+        for (j = 0; j < 3; j++) sh[j] = (er[j] + ei[j]) / (er[0] + er[1] + er[2] + ei[0] + ei[1] + ei[2]);
+        /* 1e-3: the eigenvector at the crossing against that at the unstable
+           end of the bracket, 1e-4 apart in M */
+        for (j = 0; j < 3; j++) CHECK_ABS(sh[j], r.share[j], 1e-3, "critical vector: strain-energy share");
+        printf("   case %d: %s at M %.5f, lambda %.2e%+.4fi, residual %.1e, branch %d (share %.2f), shares %.3f/%.3f\n",
+               im, r.code, r.mach, lam[0], lam[1], res, r.branch, r.branch_share, sh[0], sh[1]);
+        free(xr);
+        wing_close(&w);
+    }
+    {   /* stiffnesses typed in MN m^2: unstable at the first Mach number */
+        wingcase w;
+        aeroel_instability r;
+        double lam[2], x[1];
+        CHECK_STATUS(wing_open(&w, 9.77, 0.987, 35.71, 8.64, 0.2, 0.9144, 6.096, -0.34, 0.0,
+                               AEROEL_AERO_INCOMPRESSIBLE, AEROEL_SLOPE_2D, 6), AEROEL_OK);
+        CHECK_STATUS(aeroel_stability(&w.ae, 1.225, 340.3, NULL, &r), AEROEL_OK);
+        CHECK(r.type != AEROEL_STABLE && r.at_start && r.mach == 0.05, "unstable from the start flagged");
+        CHECK_STATUS(aeroel_flutter_pk(&w.ae, 1.225, 340.3, NULL, &r), AEROEL_OK);
+        CHECK(r.type == AEROEL_FLUTTER && r.at_start, "p-k: unstable from the start flagged");
+        r.type = AEROEL_STABLE;
+        CHECK_STATUS(aeroel_critical_mode(&w.ae, 1.225, 340.3, &r, lam, x, x), AEROEL_ERR_VALUE);
+        CHECK_STATUS(aeroel_critical_mode(&w.ae, 1.225, 340.3, NULL, lam, x, x), AEROEL_ERR_NULL);
+        wing_close(&w);
+    }
+}
+
 void test_aero(void)
 {
     test_theodorsen();
@@ -368,6 +447,7 @@ void test_aero(void)
     test_pk();
     test_goland_convergence();
     test_forward_sweep();
+    test_critical_mode();
     test_divergence();
     test_aero_errors();
 }

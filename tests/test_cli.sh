@@ -201,6 +201,22 @@ if [ -f "$f" ]; then
     check "--method bogus is a usage error" [ $rc -eq 2 ]
     run "$T/o" "$T/e" modes "$f" --method pk; rc=$?
     check "--method on modes is a usage error" [ $rc -eq 2 ]
+    # the convergence guard and the critical mode shape (issue 10)
+    "$AEROEL" flutter "$f" --shape "$T/shape.csv" >"$T/o" 2>"$T/e"; rc=$?
+    check "flutter --shape exits 0" [ $rc -eq 0 ]
+    check "flutter: branch = K of N, resolved = yes" grep -q "^resolved = yes" "$T/o"
+    check "flutter: the branch is one of the six lowest" awk '$1 == "branch" { exit !($3 >= 1 && $3 <= 6) }' "$T/o"
+    check "--shape: header and 41 stations" awk -F, 'NR == 1 && $1 != "z_m" { exit 1 } END { exit !(NR == 42) }' "$T/shape.csv"
+    # root clamped; the larger of |v0| and b |phi| at the tip is 1 (b = 0.9144)
+    check "--shape: zero at the root, unit tip" awk -F, 'NR == 2 { r = ($2 == 0 && $4 == 0) }
+        NR == 42 { v = sqrt($2 * $2 + $3 * $3); p = 0.9144 * sqrt($4 * $4 + $5 * $5); m = v > p ? v : p }
+        END { exit !(r && m > 0.999999 && m < 1.000001) }' "$T/shape.csv"
+    run "$T/o" "$T/e" modes "$f" --shape "$T/x.csv"; rc=$?
+    check "--shape on modes is a usage error" [ $rc -eq 2 ]
+    sed 's/^EI = .*/EI = 9.77/; s/^GJ = .*/GJ = 0.987/' "$f" >"$T/gpa.ini"
+    "$AEROEL" flutter "$T/gpa.ini" >"$T/o" 2>"$T/e"
+    check "stiffness typed in MN m^2: unstable from the start, said in words" \
+        grep -q "^note = unstable at the first Mach number searched (0.05): check the input" "$T/o"
 fi
 f="$WINGS/table1_beam.ini"
 if [ -f "$f" ]; then
