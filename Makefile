@@ -8,8 +8,8 @@ EXAMPLES = $(B)/structure $(B)/embed $(B)/response $(B)/aeroel $(B)/tn2121 $(B)/
 CLI_DEPS = aeroel.h examples/aeroel_cli.h
 FIGS    = fig3 fig5 fig6 fig13 fig14 fig15 loads
 
-.PHONY: all run test test-lib test-cli plots sanitize valgrind bench clean indicial-table
-all: $(EXAMPLES) $(B)/tests
+.PHONY: all run test test-lib test-cli plots sanitize valgrind bench clean indicial-table sweep-check
+all: $(EXAMPLES) $(B)/tests $(B)/sweep-matrix
 
 $(B):
 	@mkdir -p $(B)
@@ -35,6 +35,9 @@ $(B)/aeroel-plots: examples/plots.c $(CLI_DEPS) | $(B)
 $(B)/tests: $(TESTS) tests/test.h tests/theodorsen.h tests/indicial_fit.h aeroel.h | $(B)
 	$(CC) $(CFLAGS) -I. $(TESTS) -o $@ $(LDLIBS)
 
+$(B)/sweep-matrix: tests/sweep_matrix.c aeroel.h | $(B)
+	$(CC) $(CFLAGS) tests/sweep_matrix.c -o $@ $(LDLIBS)
+
 # The main job: the NACA TN-2121 validation table, after the structural
 # validation (Table 2, Table 5 versus ply angle).
 run: $(B)/structure $(B)/tn2121
@@ -43,8 +46,13 @@ run: $(B)/structure $(B)/tn2121
 
 # Every test: the library's, then the command-line driver's (whose last line
 # sums both).
-test: $(B)/tests $(B)/aeroel plots
-	TESTS=$(B)/tests AEROEL=$(B)/aeroel PLOTS=$(B)/plots sh tests/run_all.sh
+test: $(B)/tests $(B)/aeroel $(B)/sweep-matrix plots
+	TESTS=$(B)/tests SWEEP=$(B)/sweep-matrix AEROEL=$(B)/aeroel PLOTS=$(B)/plots sh tests/run_all.sh
+
+# The whole sweep matrix of issue 10 (8 wings, -45..45 deg, both models,
+# n = 6..24; a few minutes): run by CI after make test.
+sweep-check: $(B)/sweep-matrix
+	./$(B)/sweep-matrix --full
 
 test-lib: $(B)/tests
 	./$(B)/tests
@@ -65,7 +73,9 @@ sanitize: | $(B)
 	    -fno-sanitize-recover=all -I. $(TESTS) -o $(B)/tests-san $(LDLIBS)
 	$(CC) -std=c99 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined \
 	    -fno-sanitize-recover=all -I. examples/aeroel.c -o $(B)/aeroel-san $(LDLIBS)
-	TESTS=$(B)/tests-san AEROEL=$(B)/aeroel-san sh tests/run_all.sh
+	$(CC) -std=c99 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined \
+	    -fno-sanitize-recover=all tests/sweep_matrix.c -o $(B)/sweep-matrix-san $(LDLIBS)
+	TESTS=$(B)/tests-san SWEEP=$(B)/sweep-matrix-san AEROEL=$(B)/aeroel-san sh tests/run_all.sh
 
 valgrind: $(B)/tests
 	valgrind --error-exitcode=1 --leak-check=full -q ./$(B)/tests

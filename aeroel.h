@@ -126,6 +126,14 @@
  *                       in M; aeroel_indicial has the term frequencies w,
  *                       and its range starts at M = 0.125); p-k flutter
  *                       with exact loads (aeroel_flutter_pk)
+ *   0.3.0 (2026-12-15)  incompressible forward sweep: the apparent-mass load
+ *                       of the air entering at the tip (no more spurious
+ *                       flutter of the highest modes); the unstable
+ *                       threshold relative to the spectral radius; results
+ *                       say when unstable from the start and carry a
+ *                       convergence guard (branch, resolved);
+ *                       aeroel_critical_mode; V-g by continuation from
+ *                       M = 0.01 and the divergence root (aeroel_vg_static)
  *
  * The licence (MIT) is at the end of this file.
  */
@@ -133,7 +141,7 @@
 #define AEROEL_H
 
 #define AEROEL_VERSION_MAJOR 0
-#define AEROEL_VERSION_MINOR 2
+#define AEROEL_VERSION_MINOR 3
 #define AEROEL_VERSION_PATCH 0
 
 #ifdef AEROEL_STATIC
@@ -644,16 +652,31 @@ AEROEL_DEF int aeroel_critical_mode(aeroel_aeroelastic *ae, double density, doub
 
 /* V-g data: for each of nmach Mach numbers and each of nmodes tracked modes,
  * the eigenvalue sigma + i omega (sigma, omega: nmach x nmodes, row-major).
- * The branches start from the lowest natural modes (mass-weighted MAC of the
- * displacements at the first Mach number) and are then followed by the
- * correlation of the whole state vector with the previous point, not by
- * sorting frequencies; a branch that finds no eigenvalue within reach (four
- * times its distance from the origin) ends, and reads NaN from there on.
- * Use Mach steps small enough for the eigenvectors to change little
- * (0.05 on the paper's wing). */
+ * The branches start from the lowest natural modes near zero airspeed
+ * (M = 0.01, where each takes the eigenvalue within 30 % of its frequency
+ * whose displacements match it best) and are followed by continuation to
+ * the first requested Mach number and along the path: the correlation of
+ * the whole state vector with the previous point, not sorted frequencies.
+ * Hidden points keep every step at most 0.025 before the first requested
+ * Mach number and 0.05 after it, so the result does not depend on where the
+ * path starts. A branch that finds no eigenvalue within reach (four times
+ * its distance from the origin) ends, and reads NaN from there on. The root
+ * that becomes divergence is not a natural mode: aeroel_vg_static. */
 AEROEL_DEF int aeroel_vg(aeroel_aeroelastic *ae, double density, double speed_of_sound,
                          int nmach, const double *mach, int nmodes, double *sigma,
                          double *omega);
+
+/* The root that becomes static divergence, for the V-g: found where it is
+ * zero, at the divergence Mach number of aeroel_divergence (*mach_div, may
+ * be NULL), and followed from there down and up the requested Mach numbers
+ * by eigenvector correlation (steps of at most 0.02). Below divergence it is
+ * usually a real root that starts as an aerodynamic lag root, which is why
+ * the tracking of the natural modes does not meet it. sigma, omega (nmach
+ * each): its eigenvalue; all NaN when the wing does not diverge within the
+ * model's range or more than 0.25 in M above the last requested point. */
+AEROEL_DEF int aeroel_vg_static(aeroel_aeroelastic *ae, double density, double speed_of_sound,
+                                int nmach, const double *mach, double *sigma, double *omega,
+                                double *mach_div);
 
 /* Static divergence from the steady aeroelastic problem (K_s - q_n K_a) x = 0:
  * the lowest positive dynamic pressure, iterated with the Mach number it
@@ -4082,6 +4105,8 @@ static int aeroel__argmax_re(int n, const double *wr, const double *wi)
  * branch nearest to it in frequency at the onset. Coalescence: the two
  * have come together by more than half of their separation at m0. */
 #define AEROEL__COAL_PATH 11
+static int aeroel__vg_track(aeroel_aeroelastic *ae, double density, double speed_of_sound, int nmach,
+                            const double *mach, int nmodes, double *sigma, double *omega, double maxstep);
 static int aeroel__coalescence(aeroel_aeroelastic *ae, double density, double sos, double m0,
                                double m1, double gk, double wk, aeroel_instability *res)
 {
@@ -4094,7 +4119,7 @@ static int aeroel__coalescence(aeroel_aeroelastic *ae, double density, double so
     sg = (double *)AEROEL_MALLOC(sizeof(double) * 2 * AEROEL__COAL_PATH * (size_t)nm);
     if (!sg) return AEROEL_ERR_NOMEM;
     om = sg + AEROEL__COAL_PATH * nm;
-    s_ = aeroel_vg(ae, density, sos, AEROEL__COAL_PATH, mach, nm, sg, om);
+    s_ = aeroel__vg_track(ae, density, sos, AEROEL__COAL_PATH, mach, nm, sg, om, 1.0);
     res->nclassify = AEROEL__COAL_PATH;
     if (s_ == AEROEL_OK) {
         for (i = 0; i < nm; i++) {               /* the unstable branch */
@@ -4330,111 +4355,238 @@ static void aeroel__column(int n, const double *V, int ldv, const double *wi, in
     }
 }
 
-/* Mode tracking: at the first Mach number each natural mode takes the
- * eigenvalue whose displacements correlate best with it (mass-weighted
- * MAC); from then on each branch takes the eigenvalue whose whole state
- * vector (displacements, velocities and lag states) correlates best with
- * its previous one, which tells structural branches from lag roots. A
- * branch cannot jump to an eigenvalue more than four times farther from
- * the origin than it has been. Greedy assignment by decreasing MAC. */
+/* Mode tracking by continuation from (almost) zero airspeed. The path is
+ * the requested Mach numbers preceded by a lead-in from AEROEL__VG_START in
+ * steps of at most 0.025, and every gap wider than maxstep is subdivided
+ * (hidden points). At the first point, where the aerodynamic loads are
+ * ~1e-4 of the flutter loads, each natural mode k takes the eigenvalue
+ * whose displacements correlate best with it (mass-weighted MAC) among
+ * those within 30 % of i omega_k: a lag root, however its displacement part
+ * happens to look, is near the origin there. From then on each branch
+ * takes the eigenvalue whose whole state vector (displacements, velocities
+ * and lag states) correlates best with its previous one. A branch cannot
+ * jump to an eigenvalue more than four times farther from the origin than
+ * it has been. Greedy assignment by decreasing MAC. */
+#define AEROEL__VG_START 0.01
+#define AEROEL__VG_LEAD 0.025
+typedef struct aeroel__vgw {
+    aeroel_modes md;
+    double *A, *V, *wr, *wi, *tr, *ti, *mac, *br, *bi, *zero, *pvr, *pvi;
+    int *cand, *used, *assigned;
+} aeroel__vgw;
+
+/* one point of the tracking: solve at mach, assign the branches */
+static int aeroel__vg_step(aeroel_aeroelastic *ae, aeroel_flow *f, double mach, int nmodes, int first,
+                           aeroel__vgw *w)
+{
+    int ns = ae->nstate, nd = ae->ndof, ncand = 0, done = 0, j, k, s_;
+    f->mach = mach;
+    if ((s_ = aeroel_state_matrix(ae, f, w->A, ns)) != AEROEL_OK) return s_;
+    if ((s_ = aeroel_eig(ns, w->A, ns, w->wr, w->wi, w->V, ns)) != AEROEL_OK) return s_;
+    for (j = 0; j < ns; j++)
+        if (w->wi[j] >= 0.0) { w->cand[ncand] = j; w->used[ncand] = 0; ncand++; }
+    for (k = 0; k < nmodes; k++)
+        for (j = 0; j < ncand; j++) {
+            int c = w->cand[j];
+            double wk = w->md.omega[k], pr = first ? 0.0 : w->pvr[k], pi = first ? wk : w->pvi[k];
+            double reach = 4.0 * (hypot(pr, pi) + wk), lr = w->wr[c], li = w->wi[c];
+            double *m = w->mac + (size_t)k * ns + j;
+            *m = -1.0;
+            if (!(hypot(lr, li) <= reach) || (!first && !(pr == pr))) continue;
+            if (first && !(hypot(lr, li - wk) <= 0.3 * wk + 1e-12)) continue;
+            aeroel__column(ns, w->V, ns, w->wi, c, w->br, w->bi);
+            if (first) {
+                double phi[3 * AEROEL_MAX_FUNCS];
+                int i;
+                for (i = 0; i < nd; i++) phi[i] = w->md.shapes[(size_t)i * nd + k];
+                *m = aeroel__mac(nd, ae->st->M, phi, w->zero, w->br, w->bi);
+            } else {
+                *m = aeroel__mac(ns, NULL, w->tr + (size_t)k * ns, w->ti + (size_t)k * ns, w->br, w->bi);
+            }
+        }
+    for (k = 0; k < nmodes; k++) w->assigned[k] = -1;
+    while (done < nmodes) {
+        double best = -1.0;
+        int bk = -1, bj = -1;
+        for (k = 0; k < nmodes; k++) {
+            if (w->assigned[k] >= 0) continue;
+            for (j = 0; j < ncand; j++)
+                if (!w->used[j] && w->mac[(size_t)k * ns + j] > best) {
+                    best = w->mac[(size_t)k * ns + j]; bk = k; bj = j;
+                }
+        }
+        if (bk < 0) break;
+        w->assigned[bk] = bj;
+        w->used[bj] = 1;
+        done++;
+    }
+    for (k = 0; k < nmodes; k++) {
+        int c;
+        if (w->assigned[k] < 0) {     /* no eigenvalue within reach: the branch ends */
+            w->pvr[k] = w->pvi[k] = NAN;
+            continue;
+        }
+        c = w->cand[w->assigned[k]];
+        w->pvr[k] = w->wr[c];
+        w->pvi[k] = w->wi[c];
+        aeroel__column(ns, w->V, ns, w->wi, c, w->tr + (size_t)k * ns, w->ti + (size_t)k * ns);
+    }
+    return AEROEL_OK;
+}
+
+static int aeroel__vg_track(aeroel_aeroelastic *ae, double density, double speed_of_sound, int nmach,
+                            const double *mach, int nmodes, double *sigma, double *omega, double maxstep)
+{
+    aeroel__vgw w;
+    aeroel_flow f;
+    double mcur;
+    int ns = ae->nstate, s_ = AEROEL_OK, u, k, sub;
+    if ((s_ = aeroel_modes_compute(ae->st, &w.md)) != AEROEL_OK) return s_;
+    w.A = (double *)AEROEL_MALLOC(sizeof(double) * ((size_t)2 * ns * ns + 5 * (size_t)ns +
+                                                    2 * (size_t)ns * nmodes + (size_t)nmodes * ns +
+                                                    2 * (size_t)nmodes));
+    w.cand = (int *)AEROEL_MALLOC(sizeof(int) * (2 * (size_t)ns + (size_t)nmodes));
+    if (!w.A || !w.cand) {
+        if (w.A) AEROEL_FREE(w.A);
+        if (w.cand) AEROEL_FREE(w.cand);
+        aeroel_modes_free(&w.md);
+        return AEROEL_ERR_NOMEM;
+    }
+    w.used = w.cand + ns;
+    w.assigned = w.used + ns;
+    w.V = w.A + (size_t)ns * ns;
+    w.wr = w.V + (size_t)ns * ns;
+    w.wi = w.wr + ns;
+    w.br = w.wi + ns;
+    w.bi = w.br + ns;
+    w.zero = w.bi + ns;
+    w.tr = w.zero + ns;             /* tracked vectors, nmodes x ns */
+    w.ti = w.tr + (size_t)ns * nmodes;
+    w.mac = w.ti + (size_t)ns * nmodes;
+    w.pvr = w.mac + (size_t)nmodes * ns;    /* the branches' last eigenvalues */
+    w.pvi = w.pvr + nmodes;
+    memset(w.zero, 0, sizeof(double) * ns);
+    f.density = density; f.speed_of_sound = speed_of_sound;
+    /* the start: near zero airspeed (not for the structure alone) */
+    mcur = mach[0] > AEROEL__VG_START && ae->wing.model != AEROEL_AERO_NONE ? AEROEL__VG_START : mach[0];
+    s_ = aeroel__vg_step(ae, &f, mcur, nmodes, 1, &w);
+    for (u = 0; u < nmach && s_ == AEROEL_OK; u++) {
+        double h = u == 0 ? AEROEL__VG_LEAD : maxstep, gap = fabs(mach[u] - mcur);
+        int nsub = gap > h ? (int)ceil(gap / h) : 1;
+        if (gap > 0.0)
+            for (sub = 1; sub <= nsub && s_ == AEROEL_OK; sub++)
+                s_ = aeroel__vg_step(ae, &f, sub == nsub ? mach[u] : mcur + (mach[u] - mcur) * sub / nsub,
+                                     nmodes, 0, &w);
+        if (s_ != AEROEL_OK) break;
+        for (k = 0; k < nmodes; k++) {
+            sigma[(size_t)u * nmodes + k] = w.pvr[k];
+            omega[(size_t)u * nmodes + k] = w.pvi[k];
+        }
+        mcur = mach[u];
+    }
+    AEROEL_FREE(w.A);
+    AEROEL_FREE(w.cand);
+    aeroel_modes_free(&w.md);
+    return s_;
+}
+
+static int aeroel__vg_check(aeroel_aeroelastic *ae, double density, double speed_of_sound, int nmach,
+                            const double *mach)
+{
+    aeroel_flow f;
+    int im, s_;
+    f.density = density; f.speed_of_sound = speed_of_sound;
+    for (im = 0; im < nmach; im++) {
+        f.mach = mach[im];
+        if ((s_ = aeroel__check_flow(ae, &f)) != AEROEL_OK) return s_;
+    }
+    return AEROEL_OK;
+}
+
 AEROEL_DEF int aeroel_vg(aeroel_aeroelastic *ae, double density, double speed_of_sound,
                          int nmach, const double *mach, int nmodes, double *sigma,
                          double *omega)
 {
-    aeroel_modes md;
-    aeroel_flow f;
-    double *A, *V, *wr, *wi, *tr, *ti, *mac, *br, *bi, *zero;
-    int ns, nd, s_, im, k, j, *cand, *used, *assigned, ncand;
+    int s_;
     if (!ae || !ae->mem || !mach || !sigma || !omega) return AEROEL_ERR_NULL;
     if (nmach < 1 || nmodes < 1 || nmodes > ae->ndof) return AEROEL_ERR_SIZE;
+    if ((s_ = aeroel__vg_check(ae, density, speed_of_sound, nmach, mach)) != AEROEL_OK) return s_;
+    return aeroel__vg_track(ae, density, speed_of_sound, nmach, mach, nmodes, sigma, omega, 0.05);
+}
+
+AEROEL_DEF int aeroel_vg_static(aeroel_aeroelastic *ae, double density, double speed_of_sound,
+                                int nmach, const double *mach, double *sigma, double *omega,
+                                double *mach_div)
+{
+    aeroel_flow f;
+    double *A, *V, *wr, *wi, *x0r, *x0i, *tr, *ti, *br, *bi, md = INFINITY, ud, top = 0.0;
+    int ns, s_, im, side, i;
+    if (!ae || !ae->mem || !mach || !sigma || !omega) return AEROEL_ERR_NULL;
+    if (nmach < 1) return AEROEL_ERR_SIZE;
+    if ((s_ = aeroel__vg_check(ae, density, speed_of_sound, nmach, mach)) != AEROEL_OK) return s_;
+    for (im = 0; im < nmach; im++) {
+        sigma[im] = omega[im] = NAN;
+        if (mach[im] > top) top = mach[im];
+    }
+    if (mach_div) *mach_div = INFINITY;
+    if (ae->wing.model == AEROEL_AERO_NONE) return AEROEL_OK;
+    s_ = aeroel_divergence(ae, density, speed_of_sound, &md, &ud);
+    if (s_ == AEROEL_ERR_RANGE) return AEROEL_OK;     /* beyond the compressible range */
+    if (s_ != AEROEL_OK) return s_;
+    if (mach_div) *mach_div = md;
+    f.density = density; f.speed_of_sound = speed_of_sound; f.mach = md;
+    if (!(md < INFINITY) || md > top + 0.25 || aeroel__check_flow(ae, &f) != AEROEL_OK) return AEROEL_OK;
     ns = ae->nstate;
-    nd = ae->ndof;
-    for (im = 0; im < nmach; im++) {
-        f.density = density; f.speed_of_sound = speed_of_sound; f.mach = mach[im];
-        if ((s_ = aeroel__check_flow(ae, &f)) != AEROEL_OK) return s_;
-    }
-    if ((s_ = aeroel_modes_compute(ae->st, &md)) != AEROEL_OK) return s_;
-    A = (double *)AEROEL_MALLOC(sizeof(double) * ((size_t)2 * ns * ns + 5 * (size_t)ns +
-                                                  2 * (size_t)ns * nmodes + (size_t)nmodes * ns));
-    cand = (int *)AEROEL_MALLOC(sizeof(int) * (2 * (size_t)ns + (size_t)nmodes));
-    if (!A || !cand) {
-        if (A) AEROEL_FREE(A);
-        if (cand) AEROEL_FREE(cand);
-        aeroel_modes_free(&md);
-        return AEROEL_ERR_NOMEM;
-    }
-    used = cand + ns;
-    assigned = used + ns;
-    V = A + (size_t)ns * ns;
-    wr = V + (size_t)ns * ns;
-    wi = wr + ns;
-    br = wi + ns;
-    bi = br + ns;
-    zero = bi + ns;
-    tr = zero + ns;             /* tracked vectors, nmodes x ns */
-    ti = tr + (size_t)ns * nmodes;
-    mac = ti + (size_t)ns * nmodes;
-    memset(zero, 0, sizeof(double) * ns);
-    for (im = 0; im < nmach; im++) {
-        int done = 0;
-        f.mach = mach[im];
-        if ((s_ = aeroel_state_matrix(ae, &f, A, ns)) != AEROEL_OK) break;
-        if ((s_ = aeroel_eig(ns, A, ns, wr, wi, V, ns)) != AEROEL_OK) break;
-        ncand = 0;
-        for (j = 0; j < ns; j++)
-            if (wi[j] >= 0.0) { cand[ncand] = j; used[ncand] = 0; ncand++; }
-        for (k = 0; k < nmodes; k++)
-            for (j = 0; j < ncand; j++) {
-                int c = cand[j];
-                double pr = im > 0 ? sigma[(size_t)(im - 1) * nmodes + k] : 0.0;
-                double pi = im > 0 ? omega[(size_t)(im - 1) * nmodes + k] : md.omega[k];
-                double reach = 4.0 * (hypot(pr, pi) + md.omega[k]);
-                if (!(hypot(wr[c], wi[c]) <= reach) || (im > 0 && !(pr == pr))) {
-                    mac[(size_t)k * ns + j] = -1.0;
-                    continue;
+    A = (double *)AEROEL_MALLOC(sizeof(double) * ((size_t)2 * ns * ns + 8 * (size_t)ns));
+    if (!A) return AEROEL_ERR_NOMEM;
+    V = A + (size_t)ns * ns; wr = V + (size_t)ns * ns; wi = wr + ns;
+    x0r = wi + ns; x0i = x0r + ns; tr = x0i + ns; ti = tr + ns; br = ti + ns; bi = br + ns;
+    /* the root at the divergence point: the eigenvalue nearest zero */
+    if ((s_ = aeroel_state_matrix(ae, &f, A, ns)) != AEROEL_OK) goto done;
+    if ((s_ = aeroel_eig(ns, A, ns, wr, wi, V, ns)) != AEROEL_OK) goto done;
+    i = aeroel__nearest(ns, wr, wi, 0.0, 0.0);
+    aeroel__column(ns, V, ns, wi, i, x0r, x0i);
+    /* followed outwards, below the divergence point downwards, above it
+       upwards, in steps of at most 0.02 */
+    for (side = -1; side <= 1; side += 2) {
+        double mcur = md;
+        memcpy(tr, x0r, sizeof(double) * ns);
+        memcpy(ti, x0i, sizeof(double) * ns);
+        for (;;) {
+            int inext = -1, nsub, sub;
+            double mnext = side < 0 ? -INFINITY : INFINITY;
+            for (im = 0; im < nmach; im++) {    /* the nearest requested point beyond mcur */
+                int beyond = side < 0 ? mach[im] < mcur && mach[im] > mnext
+                                      : mach[im] >= mcur && mach[im] < mnext && !(sigma[im] == sigma[im]);
+                if (beyond) { mnext = mach[im]; inext = im; }
+            }
+            if (inext < 0) break;
+            nsub = (int)ceil(fabs(mnext - mcur) / 0.02);
+            if (nsub < 1) nsub = 1;
+            for (sub = 1; sub <= nsub; sub++) {
+                double best = -1.0;
+                int c, bc = -1;
+                f.mach = mcur + (mnext - mcur) * sub / nsub;
+                if ((s_ = aeroel_state_matrix(ae, &f, A, ns)) != AEROEL_OK) goto done;
+                if ((s_ = aeroel_eig(ns, A, ns, wr, wi, V, ns)) != AEROEL_OK) goto done;
+                for (c = 0; c < ns; c++) {
+                    double q;
+                    if (wi[c] < 0.0) continue;
+                    aeroel__column(ns, V, ns, wi, c, br, bi);
+                    q = aeroel__mac(ns, NULL, tr, ti, br, bi);
+                    if (q > best) { best = q; bc = c; }
                 }
-                aeroel__column(ns, V, ns, wi, c, br, bi);
-                if (im == 0) {
-                    double phi[3 * AEROEL_MAX_FUNCS];
-                    int i;
-                    for (i = 0; i < nd; i++) phi[i] = md.shapes[(size_t)i * nd + k];
-                    mac[(size_t)k * ns + j] = aeroel__mac(nd, ae->st->M, phi, zero, br, bi);
-                } else {
-                    mac[(size_t)k * ns + j] = aeroel__mac(ns, NULL, tr + (size_t)k * ns,
-                                                          ti + (size_t)k * ns, br, bi);
-                }
+                if (bc < 0) { s_ = AEROEL_ERR_NOCONV; goto done; }
+                aeroel__column(ns, V, ns, wi, bc, tr, ti);
+                if (sub == nsub)
+                    for (im = 0; im < nmach; im++)
+                        if (mach[im] == mnext) { sigma[im] = wr[bc]; omega[im] = wi[bc]; }
             }
-        for (k = 0; k < nmodes; k++) assigned[k] = -1;
-        while (done < nmodes) {
-            double best = -1.0;
-            int bk = -1, bj = -1;
-            for (k = 0; k < nmodes; k++) {
-                if (assigned[k] >= 0) continue;
-                for (j = 0; j < ncand; j++)
-                    if (!used[j] && mac[(size_t)k * ns + j] > best) {
-                        best = mac[(size_t)k * ns + j]; bk = k; bj = j;
-                    }
-            }
-            if (bk < 0) break;
-            assigned[bk] = bj;
-            used[bj] = 1;
-            done++;
-        }
-        for (k = 0; k < nmodes; k++) {
-            int c;
-            if (assigned[k] < 0) {     /* no eigenvalue within reach: the branch ends */
-                sigma[(size_t)im * nmodes + k] = omega[(size_t)im * nmodes + k] = NAN;
-                continue;
-            }
-            c = cand[assigned[k]];
-            sigma[(size_t)im * nmodes + k] = wr[c];
-            omega[(size_t)im * nmodes + k] = wi[c];
-            aeroel__column(ns, V, ns, wi, c, tr + (size_t)k * ns, ti + (size_t)k * ns);
+            mcur = mnext;
         }
     }
+done:
     AEROEL_FREE(A);
-    AEROEL_FREE(cand);
-    aeroel_modes_free(&md);
     return s_;
 }
 

@@ -128,6 +128,10 @@ static void help_command(const char *cmd)
                "  mach,speed,mode,sigma,omega_rad_s,zeta\n"
                "sigma, omega: real (1/s) and imaginary (rad/s) parts of the eigenvalue;\n"
                "zeta = -sigma/|lambda|. --svg writes the V-g and V-omega diagrams.\n"
+               "The branches are followed from near zero airspeed (M = 0.01), whatever M0.\n"
+               "Mode 0 rows, when the wing diverges: the root that becomes divergence (real\n"
+               "below it, often born as an aerodynamic lag root; sigma crosses zero at the\n"
+               "divergence speed).\n"
                "Look for: the mode whose zeta crosses zero (flutter), and whether its\n"
                "frequency approaches another mode's (coalescence).\n", prog);
     else if (!strcmp(cmd, "response"))
@@ -477,6 +481,7 @@ static int cmd_vg(const opts *o, const cli_wing *w, cli_model *m)
 {
     aeroel_aeroelastic ae;
     double m0 = o->has_from ? o->from : 0.05, m1 = o->has_to ? o->to : 0.9, *mach, *sig, *om, *zeta, *spd;
+    double *ds, *dw;
     int n = o->has_steps ? o->steps : 18, nk = o->has_modes ? o->modes : 6, i, k, s;
     if ((s = check_mach("--from", m0, m->wing.model)) || (s = check_mach("--to", m1, m->wing.model))) return s;
     if (m1 < m0) return usage("--to must not be below --from%s", "");
@@ -484,21 +489,28 @@ static int cmd_vg(const opts *o, const cli_wing *w, cli_model *m)
     if (n > 1 && m1 == m0) return usage("--from equal to --to needs --steps 1%s", "");
     if (nk > m->st.ndof) nk = m->st.ndof;
     if (cli_aero_init(w, m, &ae)) return 1;
-    mach = (double *)malloc(sizeof(double) * ((size_t)n * (3 + 3 * (size_t)nk)));
+    mach = (double *)malloc(sizeof(double) * ((size_t)n * (5 + 3 * (size_t)nk)));
     if (!mach) { aeroel_aeroelastic_free(&ae); return cli_error(w->file, 0, "-", "out of memory"); }
     spd = mach + n;
     sig = spd + n;
     om = sig + (size_t)n * nk;
     zeta = om + (size_t)n * nk;
+    ds = zeta + (size_t)n * nk;
+    dw = ds + n;
     for (i = 0; i < n; i++) {
         mach[i] = n == 1 ? m0 : m0 + (m1 - m0) * i / (n - 1);
         spd[i] = mach[i] * m->speed_of_sound;
     }
     s = aeroel_vg(&ae, m->density, m->speed_of_sound, n, mach, nk, sig, om);
+    if (s == AEROEL_OK) s = aeroel_vg_static(&ae, m->density, m->speed_of_sound, n, mach, ds, dw, NULL);
     aeroel_aeroelastic_free(&ae);
     if (s != AEROEL_OK) { free(mach); return analysis_error(w, "the V-g analysis", s); }
     printf("mach,speed,mode,sigma,omega_rad_s,zeta\n");
-    for (i = 0; i < n; i++)
+    for (i = 0; i < n; i++) {
+        if (ds[i] == ds[i]) {   /* mode 0: the root that becomes divergence */
+            double mag = hypot(ds[i], dw[i]);
+            printf("%.6g,%.6g,0,%.6g,%.6g,%.6g\n", mach[i], spd[i], ds[i], dw[i], mag > 0.0 ? -ds[i] / mag : 0.0);
+        }
         for (k = 0; k < nk; k++) {
             double sg = sig[(size_t)i * nk + k], wv = om[(size_t)i * nk + k], mag = sqrt(sg * sg + wv * wv);
             double z = mag > 0.0 ? -sg / mag : 0.0;
@@ -506,6 +518,7 @@ static int cmd_vg(const opts *o, const cli_wing *w, cli_model *m)
             zeta[(size_t)i * nk + k] = z;
             printf("%.6g,%.6g,%d,%.6g,%.6g,%.6g\n", mach[i], spd[i], k + 1, sg, wv, z);
         }
+    }
     if (o->svg) {
         char title[160];
         snprintf(title, sizeof title, "V-g: %.100s (%s)", w->file, cli_aero_name(m->wing.model));

@@ -604,7 +604,7 @@ CLI_FN void cli_svg_panel(FILE *f, double px, double py, double pw, double ph, c
                           double ymin_fix, double ymax_fix, double yref)
 {
     double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY, step, ystep, t;
-    double L = px + 70, R = px + pw - 15, T = py + 30, B = py + ph - 50;
+    double L = px + 70, R = px + pw - 15, T = py + 30, B = py + ph - 50, lw, lh, lx0 = 0.0, ly0 = 0.0;
     int i, j, any = 0;
     for (i = 0; i < ns; i++)
         for (j = 0; j < s[i].n; j++) {
@@ -654,6 +654,36 @@ CLI_FN void cli_svg_panel(FILE *f, double px, double py, double pw, double ph, c
             px + 18, 0.5 * (T + B), px + 18, 0.5 * (T + B));
     cli_xml_text(f, ylabel);
     fputs("</text>\n", f);
+    {   /* the legend goes in the corner that covers the fewest data points */
+        size_t wmax = 0;
+        double best = INFINITY;
+        int c;
+        for (i = 0; i < ns; i++)
+            if (s[i].name && strlen(s[i].name) > wmax) wmax = strlen(s[i].name);
+        lw = 40.0 + 7.2 * (double)wmax;
+        lh = 17.0 * ns + 4.0;
+        for (c = 0; c < 4; c++) {
+            double bx = c & 1 ? L + 10.0 : R - lw - 10.0, by = c & 2 ? B - lh - 4.0 : T + 2.0, n = 0.0;
+            for (i = 0; i < ns; i++)
+                for (j = 0; j < s[i].n; j++) {
+                    double xv = s[i].x[j], yv = s[i].y[(size_t)j * (s[i].stride ? s[i].stride : 1)], X, Y;
+                    if (!(xv == xv && yv == yv) || yv < y0 || yv > y1) continue;
+                    X = CLI_SX(xv); Y = CLI_SY(yv);
+                    if (X >= bx - 4 && X <= bx + lw + 4 && Y >= by - 4 && Y <= by + lh + 4) n += 1.0;
+                    /* the segments to the next point, sampled */
+                    if (j + 1 < s[i].n) {
+                        double xn = s[i].x[j + 1], yn = s[i].y[(size_t)(j + 1) * (s[i].stride ? s[i].stride : 1)];
+                        int q;
+                        if (!(xn == xn && yn == yn) || yn < y0 || yn > y1) continue;
+                        for (q = 1; q < 8; q++) {
+                            double Xq = X + (CLI_SX(xn) - X) * q / 8.0, Yq = Y + (CLI_SY(yn) - Y) * q / 8.0;
+                            if (Xq >= bx - 4 && Xq <= bx + lw + 4 && Yq >= by - 4 && Yq <= by + lh + 4) n += 1.0;
+                        }
+                    }
+                }
+            if (n < best) { best = n; lx0 = bx; ly0 = by; }
+        }
+    }
     for (i = 0; i < ns; i++) {
         const char *col = s[i].colour > 0 ? cli_colours[(s[i].colour - 1) % 10] : cli_colours[i % 10];
         int pen = 0, st = s[i].stride ? s[i].stride : 1;
@@ -683,14 +713,8 @@ CLI_FN void cli_svg_panel(FILE *f, double px, double py, double pw, double ph, c
         fputs("</g>\n", f);
         /* legend entry, sized to the longest name (about 7.2 px a character) */
         {
-            size_t wmax = 0;
-            int jj;
-            double ly = T + 16 + 17 * i, lx, wbox;
-            for (jj = 0; jj < ns; jj++)
-                if (s[jj].name && strlen(s[jj].name) > wmax) wmax = strlen(s[jj].name);
-            wbox = 40.0 + 7.2 * (double)wmax;
-            lx = R - wbox - 5.0;
-            fprintf(f, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"17\" fill=\"white\" fill-opacity=\"0.85\"/>", lx - 5, ly - 12, wbox);
+            double ly = ly0 + 16 + 17 * i, lx = lx0 + 5.0;
+            fprintf(f, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"17\" fill=\"white\" fill-opacity=\"0.85\"/>", lx - 5, ly - 12, lw);
             fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" stroke-width=\"3\"/>",
                     lx, ly - 4, lx + 22, ly - 4, col);
             fprintf(f, "<text x=\"%.1f\" y=\"%.1f\">", lx + 28, ly);

@@ -2,6 +2,7 @@
 # tests/run_all.sh - every test suite of aeroel, then one closing line that
 # sums them: "N passed, N failed". Exit status non-zero if any test failed.
 #   TESTS=build/tests       the library test runner
+#   SWEEP=build/sweep-matrix  the no-spurious sweep matrix, reduced (optional)
 #   AEROEL=build/aeroel     the command-line driver (tests/test_cli.sh)
 #   PLOTS=build/plots       the SVG plots to check (optional)
 TESTS=${TESTS:-build/tests}
@@ -21,6 +22,7 @@ suite() {   # name, command...
     total_p=$((total_p + p)); total_f=$((total_f + f))
 }
 suite "library" "$TESTS"
+[ -n "$SWEEP" ] && suite "sweep matrix" "$SWEEP"
 suite "header" sh tests/header_check.sh
 suite "command-line driver" sh tests/test_cli.sh
 echo "$total_p passed, $total_f failed"

@@ -440,6 +440,78 @@ static void test_critical_mode(void)
     }
 }
 
+/* V-g tracking (issue 10, items 2 and 4): the branches come from the
+ * structure whatever the first Mach number, and the divergence root is in */
+static void test_vg_tracking(void)
+{
+    static const double starts[4] = {0.05, 0.2, 0.40, 0.44};
+    enum { NF = 44, NK = 6 };
+    double fine[NF], fs[NF * NK], fo[NF * NK];
+    wingcase w;
+    int i, k, j;
+    TEST_GROUP("V-g: branches from the structure whatever the first Mach number; the divergence root");
+    CHECK_STATUS(goland(&w, AEROEL_AERO_INCOMPRESSIBLE, 8), AEROEL_OK);
+    for (i = 0; i < NF; i++) fine[i] = 0.01 * (i + 1);      /* 0.01 ... 0.44 */
+    CHECK_STATUS(aeroel_vg(&w.ae, 1.225, 340.3, NF, fine, NK, fs, fo), AEROEL_OK);
+    for (i = 0; i < 4; i++) {
+        double m[2], sg[2 * NK], om[2 * NK];
+        int n = starts[i] < 0.44 ? 2 : 1, last = n - 1, unstable = 0;
+        m[0] = starts[i]; m[1] = 0.44;
+        CHECK_STATUS(aeroel_vg(&w.ae, 1.225, 340.3, n, m, NK, sg, om), AEROEL_OK);
+        for (k = 0; k < NK; k++) {
+            /* the same eigenvalue of the same matrix: round-off only */
+            CHECK_ABS(sg[last * NK + k], fs[(NF - 1) * NK + k], 1e-8, "branch sigma at M 0.44 against the fine path");
+            CHECK_ABS(om[last * NK + k], fo[(NF - 1) * NK + k], 1e-8, "branch omega at M 0.44 against the fine path");
+            if (sg[last * NK + k] > 0.0 && om[last * NK + k] > 0.0) unstable++;
+        }
+        /* the issue's case: sigma +3.46, omega 68.2 rad/s at M 0.44 */
+        CHECK(unstable == 1, "start %.2f: the unstable bending-torsion branch is tracked (%d)", starts[i], unstable);
+    }
+    for (k = 0; k < NK; k++)
+        if (fs[(NF - 1) * NK + k] > 0.0) printf("   M 0.44: unstable branch %d, sigma %+.3f 1/s, omega %.2f rad/s\n",
+                                                  k + 1, fs[(NF - 1) * NK + k], fo[(NF - 1) * NK + k]);
+    wing_close(&w);
+    /* divergence: the Goland wing swept forward 45 deg (DB at M = 0.64) and a
+       torsion-only wing whose lift acts ahead of the axis */
+    for (j = 0; j < 2; j++) {
+        enum { NS = 21 };
+        double m[NS], sg[NS], om[NS], md, mdv, ud, cross = NAN;
+        if (j == 0) CHECK_STATUS(wing_open(&w, 9.77e6, 0.987e6, 35.71, 8.64, 0.2, 0.9144, 6.096, -0.34, -45.0,
+                                           AEROEL_AERO_INCOMPRESSIBLE, AEROEL_SLOPE_2D, 8), AEROEL_OK);
+        else CHECK_STATUS(wing_open(&w, 1e8, 2e5, 30.0, 5.0, 0.0, 1.0, 8.0, 0.2, 0.0,
+                                    AEROEL_AERO_COMPRESSIBLE, AEROEL_SLOPE_2D, 8), AEROEL_OK);
+        CHECK_STATUS(aeroel_divergence(&w.ae, 1.225, 340.3, &mdv, &ud), AEROEL_OK);
+        for (i = 0; i < NS; i++) m[i] = mdv - 0.1 + 0.01 * i;
+        CHECK_STATUS(aeroel_vg_static(&w.ae, 1.225, 340.3, NS, m, sg, om, &md), AEROEL_OK);
+        CHECK_REL(md, mdv, 1e-12, "aeroel_vg_static: the divergence Mach number");
+        for (i = 0; i + 1 < NS; i++) {
+            CHECK(sg[i] == sg[i], "the divergence root is followed over the path (M %g)", m[i]);
+            if (sg[i] < 0.0 && sg[i + 1] >= 0.0) cross = m[i] - sg[i] * (m[i + 1] - m[i]) / (sg[i + 1] - sg[i]);
+        }
+        CHECK(om[NS / 2] == 0.0 && om[NS / 2 + 1] == 0.0, "the root is real at divergence");
+        /* 1 %: the issue's bound (linear interpolation over 0.01 in M) */
+        CHECK_REL(cross, mdv, 0.01, "the V-g root crosses zero at the divergence Mach number");
+        {   /* independently: the real eigenvalue nearest zero changes sign */
+            int ns = w.ae.nstate, q, sgn[2];
+            double *A = (double *)malloc(sizeof(double) * ((size_t)ns * ns + 2 * ns)), *wr = A + (size_t)ns * ns;
+            aeroel_flow f = {1.225, 340.3, 0.0};
+            for (q = 0; q < 2; q++) {
+                double best = INFINITY;
+                f.mach = mdv * (q == 0 ? 0.995 : 1.005);
+                aeroel_state_matrix(&w.ae, &f, A, ns);
+                aeroel_eigvals(ns, A, ns, wr, wr + ns);
+                for (k = 0; k < ns; k++)
+                    if (wr[ns + k] == 0.0 && fabs(wr[k]) < fabs(best)) best = wr[k];
+                sgn[q] = best > 0.0;
+            }
+            free(A);
+            CHECK(sgn[0] == 0 && sgn[1] == 1, "state space: a real root crosses zero at the static divergence");
+        }
+        printf("   case %d: divergence M %.5f, V-g root crosses at %.5f\n", j, mdv, cross);
+        wing_close(&w);
+    }
+}
+
 void test_aero(void)
 {
     test_theodorsen();
@@ -448,6 +520,7 @@ void test_aero(void)
     test_goland_convergence();
     test_forward_sweep();
     test_critical_mode();
+    test_vg_tracking();
     test_divergence();
     test_aero_errors();
 }

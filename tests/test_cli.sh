@@ -139,9 +139,9 @@ vg_format() { # stdout file, expected rows
         if (NF != 6) exit 1
         for (i = 1; i <= 6; i++) if ($i !~ re) exit 1
         if ($6 != "nan" && ($6 < -1.0000001 || $6 > 1.0000001)) exit 1
-        n++
+        if ($3 == 0) d++; else n++
     }
-    END { if (n != rows) exit 1 }' "$1"
+    END { if (n != rows || d > rows) exit 1 }' "$1"
 }
 
 # runs the driver; if the compressible model is missing from this build,
