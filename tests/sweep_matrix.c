@@ -185,6 +185,42 @@ int main(int argc, char **argv)
                (double)(clock() - t0) / CLOCKS_PER_SEC);
         fflush(stdout);
     }
+    if (full) {
+        /* convergence in n (issue 10): the Fig. 13 wing (theta = -70,
+           a = -0.45, compressible) to dM = 1e-6 for n = 8 ... 64; the same
+           M_f to 1e-5 from n = 12 (measured 1e-6; n = 8 is 3.4e-5 low) */
+        static const int nc[7] = {8, 12, 16, 24, 32, 48, 64};
+        double m12 = 0.0;
+        for (in = 0; in < 7; in++) {
+            static const double theta = -70.0;
+            aeroel_material mat = {206.8e9, 5.17e9, 3.1e9, 3.1e9, 2.55e9, 0.25, 1528.0};
+            aeroel_box box;
+            aeroel_wing wg;
+            aeroel_search o;
+            aeroel_instability r;
+            wing w;
+            int s;
+            memset(&wg, 0, sizeof wg);
+            memset(&o, 0, sizeof o);
+            wg.semichord = 0.8; wg.a = -0.45;
+            o.skip_coalescence = 1; o.tol = 1e-6;
+            s = aeroel_box_layup(&box, 0.757, 0.1, 0.03, AEROEL_CAS, &mat, 1, &theta);
+            if (!s) s = aeroel_box_section(&box, NULL, &w.sec);
+            if (!s) s = aeroel_structure_init(&w.st, &w.sec, 14.0, nc[in]);
+            if (!s && (s = aeroel_aeroelastic_init(&w.ae, &w.st, &wg)) != AEROEL_OK) aeroel_structure_free(&w.st);
+            CHECK(s == AEROEL_OK, "Fig. 13 wing, n = %d: status %d", nc[in], s);
+            if (s) continue;
+            s = aeroel_stability(&w.ae, 1.225, SOS, &o, &r);
+            CHECK(s == AEROEL_OK && r.type == AEROEL_FLUTTER && r.resolved, "Fig. 13 wing, n = %d: flutter", nc[in]);
+            if (nc[in] == 12) m12 = r.mach;
+            else if (nc[in] > 12) CHECK(fabs(r.mach - m12) <= 1e-5, "Fig. 13 wing: M_f %.7f at n = %d, %.7f at 12",
+                                        r.mach, nc[in], m12);
+            printf("   Fig. 13 wing, n = %2d: M_f = %.7f (%d states, %.0f s)\n", nc[in], r.mach, w.ae.nstate,
+                   (double)(clock() - t0) / CLOCKS_PER_SEC);
+            fflush(stdout);
+            wing_close(&w);
+        }
+    }
     printf("   rho -> 0: %d searches stable to M = 0.9, %d unstable as on the exact loads "
            "(largest |dM| against p-k %.4f)\n", nstable, nphys, worst_dm);
     printf("   sea level: %d cases, largest change of M from n = 12 to 16: %.3f %%\n", nsea, 100.0 * worst_sea);
