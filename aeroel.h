@@ -2900,18 +2900,50 @@ AEROEL_DEF int aeroel_cholesky(int n, double *a, int lda)
     return AEROEL_OK;
 }
 
+#define AEROEL__EPS 2.220446049250313e-16     /* 2^-52, relative precision */
+#define AEROEL__SAFMIN 2.2250738585072014e-308 /* 2^-1022, smallest normal */
+
+/* Scaling by a power of 2, exact for every normal entry: the exponent e
+ * with max|a| 2^-e in [0.5, 1) when always != 0 or max|a| lies outside
+ * [1e-138, 1e138] (LAPACK dgeev's sqrt(safmin)/eps range, where the QR
+ * sweeps cannot overflow), else 0. Each entry is scaled by ldexp (a factor
+ * 2^-e itself would overflow for max|a| < 2^-1024), and entries below the
+ * smallest normal number afterwards are set to zero: a perturbation below
+ * 1e-170 of max|a|, far inside the backward error, which keeps subnormals
+ * (and their lost bits) out of balancing and QR. */
+static int aeroel__pow2_scale(int n, const double *a, int lda, double *h, int ldh, int always)
+{
+    double amax = 0.0, t;
+    int i, j, e = 0;
+    for (i = 0; i < n; i++)
+        for (j = 0; j < n; j++) {
+            t = fabs(a[(size_t)i * lda + j]);
+            if (t > amax) amax = t;
+        }
+    if (amax > 0.0 && (always || amax < 1e-138 || amax > 1e138)) (void)frexp(amax, &e);
+    for (i = 0; i < n; i++)
+        for (j = 0; j < n; j++) {
+            t = e ? ldexp(a[(size_t)i * lda + j], -e) : a[(size_t)i * lda + j];
+            h[(size_t)i * ldh + j] = fabs(t) < AEROEL__SAFMIN ? 0.0 : t;
+        }
+    return e;
+}
+
 /* Cyclic Jacobi (Rutishauser's formulation; Golub & Van Loan Sec. 8.5):
  * rotations annihilate each off-diagonal entry in turn until the
  * off-diagonal mass is below round-off; accurate in the relative sense for
  * the well-scaled matrices the Galerkin basis gives. */
 AEROEL_DEF int aeroel_symeig(int n, double *a, int lda, double *w, double *v, int ldv)
 {
-    int i, j, p, q, sweep;
+    int i, j, p, q, sweep, e;
     if (!a || !w) return AEROEL_ERR_NULL;
     if (n < 1 || lda < n || (v && ldv < n)) return AEROEL_ERR_SIZE;
     for (i = 0; i < n; i++)
         for (j = 0; j < n; j++)
             if (!aeroel__finite(a[(size_t)i * lda + j])) return AEROEL_ERR_NONFINITE;
+    /* to max|a| in [0.5, 1): the sums of squares of the convergence test
+       can then neither overflow (entries >~ 1e154) nor underflow (<~ 1e-162) */
+    e = aeroel__pow2_scale(n, a, lda, a, lda, 1);
     if (v)
         for (i = 0; i < n; i++)
             for (j = 0; j < n; j++) v[(size_t)i * ldv + j] = i == j ? 1.0 : 0.0;
@@ -2928,12 +2960,13 @@ AEROEL_DEF int aeroel_symeig(int n, double *a, int lda, double *w, double *v, in
                 if (apq == 0.0) continue;
                 app = a[(size_t)p * lda + p];
                 aqq = a[(size_t)q * lda + q];
-                if (fabs(apq) < 1e-300 + 1e-18 * sqrt(fabs(app * aqq))) {
+                if (fabs(apq) <= 1e-18 * sqrt(fabs(app)) * sqrt(fabs(aqq))) {
                     a[(size_t)p * lda + q] = a[(size_t)q * lda + p] = 0.0;
                     continue;
                 }
                 theta = (aqq - app) / (2.0 * apq);
-                t = (theta >= 0.0 ? 1.0 : -1.0) / (fabs(theta) + sqrt(theta * theta + 1.0));
+                t = fabs(theta) > 1e150 ? 0.5 / theta
+                                        : (theta >= 0.0 ? 1.0 : -1.0) / (fabs(theta) + sqrt(theta * theta + 1.0));
                 c = 1.0 / sqrt(t * t + 1.0);
                 s = t * c;
                 for (i = 0; i < n; i++) {   /* columns p, q */
@@ -2956,7 +2989,10 @@ AEROEL_DEF int aeroel_symeig(int n, double *a, int lda, double *w, double *v, in
             }
     }
     if (sweep == 100) return AEROEL_ERR_NOCONV;
-    for (i = 0; i < n; i++) w[i] = a[(size_t)i * lda + i];
+    for (i = 0; i < n; i++) {
+        w[i] = ldexp(a[(size_t)i * lda + i], e);
+        if (!aeroel__finite(w[i])) return AEROEL_ERR_NOCONV;
+    }
     /* sort ascending (selection sort keeps the vectors with their values) */
     for (i = 0; i < n - 1; i++) {
         int m = i;
@@ -3015,8 +3051,6 @@ AEROEL_DEF int aeroel_symeig(int n, double *a, int lda, double *w, double *v, in
  * and positive (for real and for complex vectors alike).
  */
 
-#define AEROEL__EPS 2.220446049250313e-16     /* 2^-52, relative precision */
-#define AEROEL__SAFMIN 2.2250738585072014e-308 /* 2^-1022, smallest normal */
 
 /* -------------------------------------------------------------------------- */
 /*  small kernels                                                              */
@@ -3176,7 +3210,7 @@ static void aeroel__balance(int n, double *a, int lda, int *plo, int *phi,
     const double radix = 2.0;
     const double sfmin1 = AEROEL__SAFMIN / AEROEL__EPS, sfmax1 = 1.0 / sfmin1;
     const double sfmin2 = sfmin1 * radix, sfmax2 = 1.0 / sfmin2;
-    int lo = 0, hi = n - 1, i, j, k, again;
+    int lo = 0, hi = n - 1, i, j, k, again, sweeps = 0;
 
     /* a row whose off-diagonal entries in columns lo..hi are all zero holds
      * an eigenvalue: move it to the bottom of the block */
@@ -3214,20 +3248,14 @@ static void aeroel__balance(int n, double *a, int lda, int *plo, int *phi,
 
     /* iterative scaling of the block: D^-1 A D with d_i = 2^k chosen so that
      * column and row 2-norms agree within a factor 2; stop when no step
-     * reduces c + r by more than 5% */
+     * reduces c + r by more than 5% (or after 1000 sweeps: each sweep that
+     * continues reduces the sum of the norms by 5 %, so this is a guard) */
     do {
+        if (++sweeps > 1000) break;
         again = 0;
         for (i = lo; i <= hi; i++) {
             double c = 0.0, r = 0.0, ca = 0.0, ra = 0.0, f = 1.0, g, s, t;
             double *row = a + (size_t)i * lda;
-            for (k = lo; k <= hi; k++) {
-                t = a[(size_t)k * lda + i];
-                c += t * t;
-                t = row[k];
-                r += t * t;
-            }
-            c = sqrt(c);
-            r = sqrt(r);
             for (k = 0; k <= hi; k++) {
                 t = fabs(a[(size_t)k * lda + i]);
                 if (t > ca) ca = t;
@@ -3236,6 +3264,14 @@ static void aeroel__balance(int n, double *a, int lda, int *plo, int *phi,
                 t = fabs(row[k]);
                 if (t > ra) ra = t;
             }
+            /* 2-norms of the block's column and row, scaled by the largest
+               entries so that the squares neither overflow nor underflow */
+            for (k = lo; k <= hi; k++) {
+                if (ca > 0.0) { t = a[(size_t)k * lda + i] / ca; c += t * t; }
+                if (ra > 0.0) { t = row[k] / ra; r += t * t; }
+            }
+            c = ca * sqrt(c);
+            r = ra * sqrt(r);
             if (c == 0.0 || r == 0.0) continue;
             s = c + r;
             g = r / radix;
@@ -3824,6 +3860,13 @@ static void aeroel__schur_vectors(int n, const double *t, int ldt,
                 for (i = k + 1; i <= j; i++) { xr[i] *= scl; xi[i] *= scl; }
             for (ii = 0; ii < kb; ii++) { xr[k0 + ii] = br[ii]; xi[k0 + ii] = bi[ii]; }
             k -= kb;
+            {   /* keep x below 1e100, so that the next scale factor cannot
+                   underflow (defective eigenvalues make x grow fast) */
+                double m = 0.0;
+                for (i = k + 1; i <= j; i++) if (fabs(xr[i]) + fabs(xi[i]) > m) m = fabs(xr[i]) + fabs(xi[i]);
+                if (m > 1e100)
+                    for (i = k + 1; i <= j; i++) { xr[i] /= m; xi[i] /= m; }
+            }
         }
         /* scale x to max modulus 1, then v = Q x into columns j0..j */
         xmax = 0.0;
@@ -3861,34 +3904,24 @@ static int aeroel__eig_check(int n, const double *a, int lda)
     return AEROEL_OK;
 }
 
-/* power of 2 that brings max|a| into [1e-138, 1e138] (LAPACK dgeev's
- * sqrt(safmin)/eps range), or 1: the QR sweeps then cannot overflow */
-static double aeroel__eig_prescale(int n, const double *a, int lda)
+/* the last check of the drivers: no Inf or NaN leaves with status OK */
+static int aeroel__eig_finite(int n, const double *wr, const double *wi)
 {
-    double amax = 0.0, t;
-    int i, j, e;
+    int i;
     for (i = 0; i < n; i++)
-        for (j = 0; j < n; j++) {
-            t = fabs(a[(size_t)i * lda + j]);
-            if (t > amax) amax = t;
-        }
-    if (amax == 0.0 || (amax >= 1e-138 && amax <= 1e138)) return 1.0;
-    (void)frexp(amax, &e);
-    return ldexp(1.0, -e);
+        if (!aeroel__finite(wr[i]) || !aeroel__finite(wi[i])) return AEROEL_ERR_NOCONV;
+    return AEROEL_OK;
 }
 
 AEROEL_DEF int aeroel_eigvals(int n, double *a, int lda, double *wr, double *wi)
 {
-    double *work, s;
-    int lo, hi, i, j, st;
+    double *work;
+    int lo, hi, i, st, e;
     if (!a || !wr || !wi) return AEROEL_ERR_NULL;
     if ((st = aeroel__eig_check(n, a, lda)) != AEROEL_OK) return st;
     work = (double *)AEROEL_MALLOC(sizeof(double) * 2 * (size_t)n);
     if (!work) return AEROEL_ERR_NOMEM;
-    s = aeroel__eig_prescale(n, a, lda);
-    if (s != 1.0)
-        for (i = 0; i < n; i++)
-            for (j = 0; j < n; j++) a[(size_t)i * lda + j] *= s;
+    e = aeroel__pow2_scale(n, a, lda, a, lda, 0);
     aeroel__balance(n, a, lda, &lo, &hi, NULL, NULL);
     for (i = 0; i < lo; i++) { wr[i] = a[(size_t)i * lda + i]; wi[i] = 0.0; }
     for (i = hi + 1; i < n; i++) { wr[i] = a[(size_t)i * lda + i]; wi[i] = 0.0; }
@@ -3896,16 +3929,16 @@ AEROEL_DEF int aeroel_eigvals(int n, double *a, int lda, double *wr, double *wi)
     st = aeroel__hqr(n, a, lda, lo, hi, 0, NULL, 0, wr, wi);
     AEROEL_FREE(work);
     if (st != AEROEL_OK) return st;
-    if (s != 1.0)
-        for (i = 0; i < n; i++) { wr[i] /= s; wi[i] /= s; }
-    return AEROEL_OK;
+    if (e)
+        for (i = 0; i < n; i++) { wr[i] = ldexp(wr[i], e); wi[i] = ldexp(wi[i], e); }
+    return aeroel__eig_finite(n, wr, wi);
 }
 
 AEROEL_DEF int aeroel_eig(int n, const double *a, int lda, double *wr,
                           double *wi, double *v, int ldv)
 {
-    double *h, *scale, *tau, *work, s;
-    int *perm, lo, hi, i, j, st;
+    double *h, *scale, *tau, *work;
+    int *perm, lo, hi, i, j, st, e;
     size_t nn;
     if (!a || !wr || !wi || !v) return AEROEL_ERR_NULL;
     if (ldv < n) return AEROEL_ERR_SIZE;
@@ -3918,9 +3951,10 @@ AEROEL_DEF int aeroel_eig(int n, const double *a, int lda, double *wr,
     tau = scale + n;
     work = tau + n;                      /* 2 n */
     perm = (int *)(work + 2 * (size_t)n);
-    s = aeroel__eig_prescale(n, a, lda);
-    for (i = 0; i < n; i++)
-        for (j = 0; j < n; j++) h[(size_t)i * n + j] = s * a[(size_t)i * lda + j];
+    /* always to max|a| ~ 1: the back-substitution's overflow guards then
+       hold for defective eigenvalues too (it once returned NaN vectors for a
+       nilpotent matrix with an entry of 1e60) */
+    e = aeroel__pow2_scale(n, a, lda, h, n, 1);
 
     /* T = Q^T (D^-1 P^T A P D) Q */
     aeroel__balance(n, h, n, &lo, &hi, scale, perm);
@@ -3991,8 +4025,12 @@ AEROEL_DEF int aeroel_eig(int n, const double *a, int lda, double *wr,
         }
     }
     AEROEL_FREE(h);
-    if (s != 1.0)
-        for (i = 0; i < n; i++) { wr[i] /= s; wi[i] /= s; }
+    if (e)
+        for (i = 0; i < n; i++) { wr[i] = ldexp(wr[i], e); wi[i] = ldexp(wi[i], e); }
+    if ((st = aeroel__eig_finite(n, wr, wi)) != AEROEL_OK) return st;
+    for (i = 0; i < n; i++)
+        for (j = 0; j < n; j++)
+            if (!aeroel__finite(v[(size_t)i * ldv + j])) return AEROEL_ERR_NOCONV;
     return AEROEL_OK;
 }
 

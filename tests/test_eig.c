@@ -757,8 +757,74 @@ static void test_eig_padding(void)
     CHECK(ok, "padded: a padding was written by aeroel_eigvals");
 }
 
+/* issue 8: the reproducers of the fuzzing campaign. Each returned an OK
+ * status with NaN or a wrong answer, or hung. */
+static void test_eig_extreme(void)
+{
+    double wr[4], wi[4], v[16];
+    int i, s;
+    TEST_GROUP("eigensolvers at the ends of the exponent range (issue 8 reproducers)");
+    {   /* max|a| < 2^-1024: the prescale factor 2^1029 overflowed to Inf */
+        double a[4] = {1e-310, 3e-311, -2e-311, 2e-310}, b[4];
+        /* exact: 1.5e-310 -+ sqrt(0.25 - 0.06) 1e-310 (entries are subnormal,
+           about 12 digits; 1e-9) */
+        double d = sqrt(0.25 - 0.06) * 1e-310;
+        memcpy(b, a, sizeof a);
+        CHECK_STATUS(aeroel_eigvals(2, b, 2, wr, wi), AEROEL_OK);
+        CHECK_REL(fmin(wr[0], wr[1]), 1.5e-310 - d, 1e-9, "subnormal 2x2: smaller eigenvalue");
+        CHECK_REL(fmax(wr[0], wr[1]), 1.5e-310 + d, 1e-9, "subnormal 2x2: larger eigenvalue");
+        CHECK_STATUS(aeroel_eig(2, a, 2, wr, wi, v, 2), AEROEL_OK);
+        for (i = 0; i < 4; i++) CHECK(isfinite(v[i]), "subnormal 2x2: finite eigenvector");
+    }
+    {   /* subnormal entries in an ordinary matrix corrupted the balancing
+           (5.0000000027 for 5): they are below 1e-170 of max|a| and must not
+           matter. Block triangular with eigenvalues -7, 2, 5 up to 1e-300 */
+        double a[9] = {-7, 1e-310, 3, 4e-320, 2, 1, 2e-315, 5e-324, 5}, want[3] = {-7, 2, 5}, got[3];
+        CHECK_STATUS(aeroel_eigvals(3, a, 3, wr, wi), AEROEL_OK);
+        for (i = 0; i < 3; i++) got[i] = wr[i];
+        for (i = 0; i < 3; i++) {
+            int j, k = 0;
+            for (j = 1; j < 3; j++) if (fabs(got[j] - want[i]) < fabs(got[k] - want[i])) k = j;
+            CHECK_ABS(got[k], want[i], 1e-14, "subnormal entries: eigenvalue");
+        }
+    }
+    {   /* nilpotent with a large entry: the back-substitution's scale factor
+           underflowed to 0 and the vector became NaN */
+        double a[9] = {0, 1e60, 3, 0, 0, 1e45, 0, 0, 0}, a2[4] = {0, 1e120, 0, 0};
+        CHECK_STATUS(aeroel_eig(3, a, 3, wr, wi, v, 3), AEROEL_OK);
+        for (i = 0; i < 9; i++) CHECK(isfinite(v[i]), "nilpotent 3x3: finite eigenvector entry %d", i);
+        for (i = 0; i < 3; i++) {
+            /* every vector is (a multiple of) e_1, the only eigenvector */
+            CHECK_ABS(fabs(v[i]), 1.0, 1e-12, "nilpotent 3x3: unit first component");
+            CHECK(fabs(v[3 + i]) < 1e-12 && fabs(v[6 + i]) < 1e-12, "nilpotent 3x3: e_1");
+        }
+        CHECK_STATUS(aeroel_eig(2, a2, 2, wr, wi, v, 2), AEROEL_OK);
+        for (i = 0; i < 4; i++) CHECK(isfinite(v[i]), "nilpotent 2x2 (1e120): finite eigenvector");
+    }
+    {   /* symeig's convergence test summed unscaled squares: it returned the
+           diagonal for entries >= 1.3e154 or <= 1.5e-162 */
+        static const double sc[4] = {1e155, 1e300, 1e-163, 1e-305};
+        for (i = 0; i < 4; i++) {
+            double a[4], q[4], lo = 2.5 - sqrt(1.25), hi = 2.5 + sqrt(1.25);
+            a[0] = 2 * sc[i]; a[1] = a[2] = sc[i]; a[3] = 3 * sc[i];
+            s = aeroel_symeig(2, a, 2, wr, q, 2);
+            CHECK_STATUS(s, AEROEL_OK);
+            /* 1e-13: a 2x2 rotation (1e-9 for the subnormal-range 1e-305) */
+            CHECK_REL(wr[0], lo * sc[i], sc[i] < 1e-300 ? 1e-9 : 1e-13, "symeig at the exponent range's ends: lower");
+            CHECK_REL(wr[1], hi * sc[i], sc[i] < 1e-300 ? 1e-9 : 1e-13, "symeig at the exponent range's ends: upper");
+        }
+    }
+    {   /* a matrix of absurdly small entries must not hang or return NaN */
+        double a[9] = {5e-324, 0, 1e-323, 0, 2e-323, 0, 1e-323, 0, 5e-324};
+        s = aeroel_eigvals(3, a, 3, wr, wi);
+        CHECK(s == AEROEL_OK || s < 0, "tiny 3x3: a status");
+        if (s == AEROEL_OK) for (i = 0; i < 3; i++) CHECK(isfinite(wr[i]) && isfinite(wi[i]), "tiny 3x3: finite");
+    }
+}
+
 void test_eig(void)
 {
+    test_eig_extreme();
     test_eig_errors();
     test_eig_tiny();
     test_eig_special();
