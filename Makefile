@@ -8,8 +8,8 @@ EXAMPLES = $(B)/structure $(B)/embed $(B)/response $(B)/aeroel $(B)/tn2121 $(B)/
 CLI_DEPS = aeroel.h examples/aeroel_cli.h
 FIGS    = fig3 fig5 fig6 fig13 fig14 fig15 loads
 
-.PHONY: all run test test-lib test-cli plots sanitize valgrind bench clean indicial-table sweep-check
-all: $(EXAMPLES) $(B)/tests $(B)/sweep-matrix
+.PHONY: all run test test-lib test-cli plots sanitize valgrind bench clean indicial-table sweep-check fuzz
+all: $(EXAMPLES) $(B)/tests $(B)/sweep-matrix $(B)/svg-check
 
 $(B):
 	@mkdir -p $(B)
@@ -35,6 +35,14 @@ $(B)/aeroel-plots: examples/plots.c $(CLI_DEPS) | $(B)
 $(B)/tests: $(TESTS) tests/test.h tests/theodorsen.h tests/indicial_fit.h aeroel.h | $(B)
 	$(CC) $(CFLAGS) -I. $(TESTS) -o $@ $(LDLIBS)
 
+# the fuzz targets replaying their regression inputs (and the wing files)
+FUZZ_TARGETS = linalg api wing analysis
+$(B)/fuzz-replay-%: tests/fuzz/fuzz_%.c tests/fuzz/standalone.c tests/fuzz/fuzz.h $(CLI_DEPS) | $(B)
+	$(CC) $(CFLAGS) tests/fuzz/fuzz_$*.c tests/fuzz/standalone.c -o $@ $(LDLIBS)
+
+$(B)/svg-check: tests/test_svg.c $(CLI_DEPS) | $(B)
+	$(CC) $(CFLAGS) tests/test_svg.c -o $@ $(LDLIBS)
+
 $(B)/sweep-matrix: tests/sweep_matrix.c aeroel.h | $(B)
 	$(CC) $(CFLAGS) tests/sweep_matrix.c -o $@ $(LDLIBS)
 
@@ -46,8 +54,15 @@ run: $(B)/structure $(B)/tn2121
 
 # Every test: the library's, then the command-line driver's (whose last line
 # sums both).
-test: $(B)/tests $(B)/aeroel $(B)/sweep-matrix plots
-	TESTS=$(B)/tests SWEEP=$(B)/sweep-matrix AEROEL=$(B)/aeroel PLOTS=$(B)/plots sh tests/run_all.sh
+test: $(B)/tests $(B)/aeroel $(B)/sweep-matrix $(B)/svg-check $(FUZZ_TARGETS:%=$(B)/fuzz-replay-%) plots
+	TESTS=$(B)/tests SWEEP=$(B)/sweep-matrix SVG=$(B)/svg-check FUZZ=$(B)/fuzz-replay AEROEL=$(B)/aeroel \
+	    PLOTS=$(B)/plots sh tests/run_all.sh
+
+# libFuzzer runs of FUZZ_TIME seconds per target (clang); new findings land
+# in build/fuzz/; copy each into tests/fuzz/regress/TARGET/ with its fix.
+FUZZ_TIME ?= 60
+fuzz: | $(B)
+	sh tests/fuzz/run.sh $(B) $(FUZZ_TIME) $(FUZZ_TARGETS)
 
 # The whole sweep matrix of issue 10 (8 wings, -45..45 deg, both models,
 # n = 6..24; a few minutes): run by CI after make test.

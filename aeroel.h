@@ -179,6 +179,17 @@ typedef enum aeroel_status {
 /* A sentence describing a status code (never NULL). */
 AEROEL_DEF const char *aeroel_strerror(int status);
 
+/* Plausible ranges, stated once. Lengths (wing length, semichord, box width
+ * and depth) outside [AEROEL_LENGTH_MIN, AEROEL_LENGTH_MAX] m and sweep
+ * angles beyond AEROEL_SWEEP_MAX deg are refused with AEROEL_ERR_RANGE; so
+ * is any combination of inputs whose intermediate results overflow (a
+ * section, structure, strip load or state matrix that would hold Inf or
+ * NaN): no function returns AEROEL_OK with a non-finite number in its
+ * output. Moduli, densities and masses are limited only by that rule. */
+#define AEROEL_LENGTH_MIN 1e-4
+#define AEROEL_LENGTH_MAX 1e4
+#define AEROEL_SWEEP_MAX 85.0
+
 /* ==========================================================================
  *  LIMITS
  * ========================================================================== */
@@ -499,7 +510,8 @@ AEROEL_DEF int aeroel_strip_response(const aeroel_wing *wing, double length,
  * pitch alpha nose up about the axis a semichords aft of mid-chord;
  * C_L = L / (q 2b), lift up; C_M = M / (q 4b^2), nose up about the axis.
  * nterms: pressure modes, 0 for automatic (12 + 1.2 k / (1 - M), at most
- * AEROEL_POSSIO_MAX_TERMS; AEROEL_ERR_RANGE if more would be needed). */
+ * AEROEL_POSSIO_MAX_TERMS; AEROEL_ERR_RANGE if more would be needed).
+ * |a| <= 100. */
 #define AEROEL_POSSIO_MAX_TERMS 160
 /* Bessel functions of the first and second kind, orders 0 and 1, at x > 0:
  * out = J0, J1, Y0, Y1 (about 1e-15 absolute). */
@@ -585,7 +597,8 @@ typedef struct aeroel_search {
                                    compressible, AEROEL_INDICIAL_MACH_MAX, or
                                    0.95 otherwise) */
     double step;                /* coarse step (default 0.1; an instability that
-                                   appears and vanishes within one step is missed) */
+                                   appears and vanishes within one step is missed;
+                                   at most 1e6 steps, else AEROEL_ERR_SIZE) */
     double tol;                 /* |dM| of the refined boundary (default 1e-4) */
     int skip_coalescence;       /* 1: do not classify coalescence (saves the
                                    11 eigen-decompositions of the tracking,
@@ -860,7 +873,8 @@ AEROEL_DEF const char *aeroel_strerror(int status)
     case AEROEL_ERR_SINGULAR: return "a matrix that must be positive definite or invertible is not";
     case AEROEL_ERR_NOCONV: return "an iteration did not converge within its cap";
     case AEROEL_ERR_NOMEM: return "out of memory";
-    case AEROEL_ERR_RANGE: return "an input is outside the model's range of validity";
+    case AEROEL_ERR_RANGE: return "an input is outside the model's range of validity, or inputs combine into "
+                                  "overflow (see the plausible ranges in aeroel.h)";
     default: return "unknown aeroel status code";
     }
 }
@@ -1005,6 +1019,18 @@ AEROEL_DEF int aeroel_wall_stiffness(const aeroel_laminate *lam, int hoop, doubl
 /* ========================================================================== */
 /*  2. SECTIONS                                                                 */
 /* ========================================================================== */
+/* every number of a section is finite, or AEROEL_ERR_RANGE (overflow) */
+static int aeroel__section_finite(aeroel_section *sec)
+{
+    const double v[21] = {sec->a33, sec->a37, sec->a55, sec->a56, sec->a66, sec->a77, sec->b1, sec->b4,
+                          sec->b5, sec->b10, sec->b14, sec->b15, sec->b18, sec->mass, sec->I_rot,
+                          sec->I_alpha, sec->I_warp, sec->S_alpha, sec->enclosed_area, sec->beta, sec->psi};
+    int i;
+    for (i = 0; i < 21; i++)
+        if (!aeroel__finite(v[i])) { memset(sec, 0, sizeof *sec); return AEROEL_ERR_RANGE; }
+    return AEROEL_OK;
+}
+
 AEROEL_DEF int aeroel_box_layup(aeroel_box *box, double width, double depth, double thickness,
                                 int layup, const aeroel_material *mat, int nplies,
                                 const double *angles_deg)
@@ -1017,6 +1043,9 @@ AEROEL_DEF int aeroel_box_layup(aeroel_box *box, double width, double depth, dou
     if (!aeroel__finite(width) || !aeroel__finite(depth) || !aeroel__finite(thickness))
         return AEROEL_ERR_NONFINITE;
     if (width <= 0.0 || depth <= 0.0 || thickness <= 0.0) return AEROEL_ERR_VALUE;
+    if (width < AEROEL_LENGTH_MIN || width > AEROEL_LENGTH_MAX || depth < AEROEL_LENGTH_MIN ||
+        depth > AEROEL_LENGTH_MAX)
+        return AEROEL_ERR_RANGE;
     if (layup != AEROEL_CAS && layup != AEROEL_CUS) return AEROEL_ERR_VALUE;
     if ((st = aeroel__check_material(mat)) != AEROEL_OK) return st;
     box->width = width;
@@ -1167,7 +1196,7 @@ AEROEL_DEF int aeroel_box_section(const aeroel_box *box, const aeroel_section_op
     sec->beta = beta;
     sec->psi = psi[0];
     (void)perim;
-    return AEROEL_OK;
+    return aeroel__section_finite(sec);
 }
 
 AEROEL_DEF int aeroel_beam_section(const aeroel_beam_props *p, aeroel_section *sec)
@@ -1199,7 +1228,7 @@ AEROEL_DEF int aeroel_beam_section(const aeroel_beam_props *p, aeroel_section *s
     sec->I_warp = p->I_warp;
     sec->S_alpha = S;
     sec->shear_rigid = p->GA > 0.0 ? 0 : 1;
-    return AEROEL_OK;
+    return aeroel__section_finite(sec);
 }
 
 /* ========================================================================== */
@@ -1354,6 +1383,7 @@ AEROEL_DEF int aeroel_structure_init(aeroel_structure *st, const aeroel_section 
     if (n < 1 || n > AEROEL_MAX_FUNCS) return AEROEL_ERR_SIZE;
     if (!aeroel__finite(length)) return AEROEL_ERR_NONFINITE;
     if (length <= 0.0) return AEROEL_ERR_VALUE;
+    if (length < AEROEL_LENGTH_MIN || length > AEROEL_LENGTH_MAX) return AEROEL_ERR_RANGE;
     if ((st_ = aeroel__check_section(sec)) != AEROEL_OK) return st_;
     st->sec = *sec;
     st->length = length;
@@ -1426,6 +1456,14 @@ AEROEL_DEF int aeroel_structure_init(aeroel_structure *st, const aeroel_section 
             }
     }
     for (i = 0; i < (int)nn; i++) st->K[i] = st->Kpart[i] + st->Kpart[nn + i] + st->Kpart[2 * nn + i];
+    /* a section and length each within range can still combine into
+       overflow (a33 / L^3 with L = 1e-300): refuse rather than hand back Inf */
+    for (i = 0; i < (int)nn; i++)
+        if (!aeroel__finite(st->M[i]) || !aeroel__finite(st->K[i]) || !aeroel__finite(st->Kpart[i]) ||
+            !aeroel__finite(st->Kpart[nn + i]) || !aeroel__finite(st->Kpart[2 * nn + i])) {
+            aeroel_structure_free(st);
+            return AEROEL_ERR_RANGE;
+        }
     return AEROEL_OK;
 }
 
@@ -1944,8 +1982,9 @@ static int aeroel__check_wing(const aeroel_wing *w)
     if (!aeroel__finite(w->semichord) || !aeroel__finite(w->a) || !aeroel__finite(w->sweep_deg))
         return AEROEL_ERR_NONFINITE;
     if (w->semichord <= 0.0) return AEROEL_ERR_VALUE;
+    if (w->semichord < AEROEL_LENGTH_MIN || w->semichord > AEROEL_LENGTH_MAX) return AEROEL_ERR_RANGE;
     if (w->a <= -1.0 || w->a >= 1.0) return AEROEL_ERR_RANGE;        /* axis inside the chord */
-    if (w->sweep_deg <= -90.0 || w->sweep_deg >= 90.0) return AEROEL_ERR_RANGE;
+    if (fabs(w->sweep_deg) > AEROEL_SWEEP_MAX) return AEROEL_ERR_RANGE;
     if (w->lag_functions < 0 || w->lag_functions > AEROEL_MAX_FUNCS + 2) return AEROEL_ERR_SIZE;
     if (w->model < AEROEL_AERO_COMPRESSIBLE || w->model > AEROEL_AERO_NONE ||
         (w->lift_slope != AEROEL_SLOPE_DIEDERICH && w->lift_slope != AEROEL_SLOPE_2D) ||
@@ -2201,8 +2240,10 @@ static aeroel__cx aeroel__possio_kreg(const aeroel__possio *p, double x0, aeroel
 }
 
 /* Complex Gaussian elimination with partial pivoting: A (n x n, row-major)
- * X = B (n x nr), the solution overwriting B. */
-static int aeroel__cx_solve(int n, aeroel__cx *A, int nr, aeroel__cx *B)
+ * X = B (n x nr), the solution overwriting B. A pivot below pmin > 0 is
+ * replaced by pmin (inverse iteration: the solution of a nearby matrix);
+ * with pmin = 0 a zero pivot is AEROEL_ERR_SINGULAR. */
+static int aeroel__cx_solve(int n, aeroel__cx *A, int nr, aeroel__cx *B, double pmin)
 {
     int i, j, k, r;
     for (k = 0; k < n; k++) {
@@ -2211,6 +2252,10 @@ static int aeroel__cx_solve(int n, aeroel__cx *A, int nr, aeroel__cx *B)
         for (i = k + 1; i < n; i++) {
             double v = fabs(A[(size_t)i * n + k].re) + fabs(A[(size_t)i * n + k].im);
             if (v > best) { best = v; p = i; }
+        }
+        if (pmin > 0.0 && best < pmin) {
+            A[(size_t)p * n + k] = aeroel__cxv(pmin, 0.0);
+            best = pmin;
         }
         if (!(best > 0.0) || !aeroel__finite(best)) return AEROEL_ERR_SINGULAR;
         if (p != k) {
@@ -2314,7 +2359,7 @@ static int aeroel__possio_solve(double mach, double k, int nterms, aeroel__cx re
             }
         }
     }
-    st = aeroel__cx_solve(N, A, 2, B);
+    st = aeroel__cx_solve(N, A, 2, B, 0.0);
     if (st == AEROEL_OK)
         for (j = 0; j < 2; j++) {
             aeroel__cx c0 = B[j], c1 = B[2 + j], c2 = N > 2 ? B[4 + j] : aeroel__cxv(0.0, 0.0);
@@ -2343,6 +2388,7 @@ AEROEL_DEF int aeroel_possio(double mach, double k, double a, int nterms, double
     if (!out) return AEROEL_ERR_NULL;
     if ((st = aeroel__possio_check(mach, k, nterms)) != AEROEL_OK) return st;
     if (!aeroel__finite(a)) return AEROEL_ERR_NONFINITE;
+    if (fabs(a) > 100.0) return AEROEL_ERR_RANGE;          /* an axis within 100 semichords */
     if ((st = aeroel__possio_solve(mach, k, nterms, r)) != AEROEL_OK) return st;
     /* plunge h (down): w/U = -i k h; pitch about a: w/U = -[(1 - i k a) + i k x] */
     f1 = aeroel__cxv(-1.0, k * a);
@@ -2354,6 +2400,8 @@ AEROEL_DEF int aeroel_possio(double mach, double k, double a, int nterms, double
     Q[2] = aeroel__cxs(aeroel__cxsub(Q[2], aeroel__cxs(Q[0], a)), -0.5);
     Q[3] = aeroel__cxs(aeroel__cxsub(Q[3], aeroel__cxs(Q[1], a)), -0.5);
     for (i = 0; i < 4; i++) { out[2 * i] = Q[i].re; out[2 * i + 1] = Q[i].im; }
+    for (i = 0; i < 8; i++)
+        if (!aeroel__finite(out[i])) return AEROEL_ERR_RANGE;
     return AEROEL_OK;
 }
 
@@ -2377,6 +2425,8 @@ AEROEL_DEF int aeroel_possio_indicial(double mach, double k, int nterms, double 
     if ((st = aeroel__possio_solve(mach, k, nterms, r)) != AEROEL_OK) return st;
     aeroel__possio_to_indicial(r, f);
     for (i = 0; i < 4; i++) { F[2 * i] = f[i].re; F[2 * i + 1] = f[i].im; }
+    for (i = 0; i < 8; i++)
+        if (!aeroel__finite(F[i])) return AEROEL_ERR_RANGE;
     return AEROEL_OK;
 }
 
@@ -2733,6 +2783,8 @@ AEROEL_DEF int aeroel_strip_response(const aeroel_wing *wing, double length,
             out[4 * mode + 2 * t + 1] = im;
         }
     }
+    for (t = 0; t < 8; t++)
+        if (!aeroel__finite(out[t])) return AEROEL_ERR_RANGE;
     return AEROEL_OK;
 }
 
@@ -2907,10 +2959,11 @@ AEROEL_DEF int aeroel_cholesky(int n, double *a, int lda)
  * with max|a| 2^-e in [0.5, 1) when always != 0 or max|a| lies outside
  * [1e-138, 1e138] (LAPACK dgeev's sqrt(safmin)/eps range, where the QR
  * sweeps cannot overflow), else 0. Each entry is scaled by ldexp (a factor
- * 2^-e itself would overflow for max|a| < 2^-1024), and entries below the
- * smallest normal number afterwards are set to zero: a perturbation below
- * 1e-170 of max|a|, far inside the backward error, which keeps subnormals
- * (and their lost bits) out of balancing and QR. */
+ * 2^-e itself would overflow for max|a| < 2^-1024), and entries below
+ * safmin / eps (1e-292) afterwards are set to zero: a perturbation below
+ * 1e-154 of max|a|, far inside the backward error, which keeps subnormals
+ * and near-subnormals (whose products lose their bits: an eigenvalue 7.8
+ * came out as 16.6 beside entries of 2e-308) out of balancing and QR. */
 static int aeroel__pow2_scale(int n, const double *a, int lda, double *h, int ldh, int always)
 {
     double amax = 0.0, t;
@@ -2924,7 +2977,7 @@ static int aeroel__pow2_scale(int n, const double *a, int lda, double *h, int ld
     for (i = 0; i < n; i++)
         for (j = 0; j < n; j++) {
             t = e ? ldexp(a[(size_t)i * lda + j], -e) : a[(size_t)i * lda + j];
-            h[(size_t)i * ldh + j] = fabs(t) < AEROEL__SAFMIN ? 0.0 : t;
+            h[(size_t)i * ldh + j] = fabs(t) < AEROEL__SAFMIN / AEROEL__EPS ? 0.0 : t;
         }
     return e;
 }
@@ -3199,13 +3252,13 @@ static void aeroel__swap_rc(int n, double *a, int lda, int i, int m)
     }
 }
 
-/* Balances a in place (Parlett & Reinsch). On return a(lo:hi, lo:hi) is the
+/* Balances a in place (Parlett & Reinsch; scaling = 0: permutations only). On return a(lo:hi, lo:hi) is the
  * block left for QR; rows/columns outside it are upper triangular. perm[j]
  * (j < lo or j > hi) is the index swapped with j, scale[j] (lo <= j <= hi)
  * the diagonal scaling; both may be NULL when only eigenvalues are wanted.
  * Scaling factors are powers of 2, so balancing is exact. */
 static void aeroel__balance(int n, double *a, int lda, int *plo, int *phi,
-                            double *scale, int *perm)
+                            double *scale, int *perm, int scaling)
 {
     const double radix = 2.0;
     const double sfmin1 = AEROEL__SAFMIN / AEROEL__EPS, sfmax1 = 1.0 / sfmin1;
@@ -3244,7 +3297,7 @@ static void aeroel__balance(int n, double *a, int lda, int *plo, int *phi,
         for (i = lo; i <= hi; i++) scale[i] = 1.0;
     *plo = lo;
     *phi = hi;
-    if (hi == lo) return;
+    if (hi == lo || !scaling) return;
 
     /* iterative scaling of the block: D^-1 A D with d_i = 2^k chosen so that
      * column and row 2-norms agree within a factor 2; stop when no step
@@ -3922,7 +3975,7 @@ AEROEL_DEF int aeroel_eigvals(int n, double *a, int lda, double *wr, double *wi)
     work = (double *)AEROEL_MALLOC(sizeof(double) * 2 * (size_t)n);
     if (!work) return AEROEL_ERR_NOMEM;
     e = aeroel__pow2_scale(n, a, lda, a, lda, 0);
-    aeroel__balance(n, a, lda, &lo, &hi, NULL, NULL);
+    aeroel__balance(n, a, lda, &lo, &hi, NULL, NULL, 1);
     for (i = 0; i < lo; i++) { wr[i] = a[(size_t)i * lda + i]; wi[i] = 0.0; }
     for (i = hi + 1; i < n; i++) { wr[i] = a[(size_t)i * lda + i]; wi[i] = 0.0; }
     aeroel__hessenberg(n, a, lda, lo, hi, 0, NULL, work);
@@ -3934,35 +3987,60 @@ AEROEL_DEF int aeroel_eigvals(int n, double *a, int lda, double *wr, double *wi)
     return aeroel__eig_finite(n, wr, wi);
 }
 
-AEROEL_DEF int aeroel_eig(int n, const double *a, int lda, double *wr,
-                          double *wi, double *v, int ldv)
+/* normalise vector j (a pair: columns j, j+1): unit 2-norm, the
+ * largest-modulus component real and positive */
+static void aeroel__eig_normalise(int n, double *v, int ldv, const double *wi, int j)
 {
-    double *h, *scale, *tau, *work;
-    int *perm, lo, hi, i, j, st, e;
-    size_t nn;
-    if (!a || !wr || !wi || !v) return AEROEL_ERR_NULL;
-    if (ldv < n) return AEROEL_ERR_SIZE;
-    if ((st = aeroel__eig_check(n, a, lda)) != AEROEL_OK) return st;
-    nn = (size_t)n * n;
-    h = (double *)AEROEL_MALLOC(sizeof(double) * (nn + 4 * (size_t)n) +
-                                sizeof(int) * (size_t)n);
-    if (!h) return AEROEL_ERR_NOMEM;
-    scale = h + nn;
-    tau = scale + n;
-    work = tau + n;                      /* 2 n */
-    perm = (int *)(work + 2 * (size_t)n);
-    /* always to max|a| ~ 1: the back-substitution's overflow guards then
-       hold for defective eigenvalues too (it once returned NaN vectors for a
-       nilpotent matrix with an entry of 1e60) */
-    e = aeroel__pow2_scale(n, a, lda, h, n, 1);
+    int i, cplx = wi[j] != 0.0 && j + 1 < n, imax = 0;
+    double amax = 0.0, sum = 0.0, pr, pi, pm, f;
+    for (i = 0; i < n; i++) {
+        double m = fabs(v[(size_t)i * ldv + j]);
+        if (cplx) m += fabs(v[(size_t)i * ldv + j + 1]);
+        if (m > amax) amax = m;
+    }
+    f = amax > 0.0 ? 1.0 / amax : 1.0;
+    amax = -1.0;
+    for (i = 0; i < n; i++) {
+        double *p = v + (size_t)i * ldv + j, m;
+        p[0] *= f;
+        m = p[0] * p[0];
+        if (cplx) { p[1] *= f; m += p[1] * p[1]; }
+        sum += m;
+        if (m > amax) { amax = m; imax = i; }
+    }
+    f = sum > 0.0 ? 1.0 / sqrt(sum) : 1.0;
+    pr = v[(size_t)imax * ldv + j];
+    pi = cplx ? v[(size_t)imax * ldv + j + 1] : 0.0;
+    pm = hypot(pr, pi);
+    if (pm > 0.0) { pr /= pm; pi /= pm; } else { pr = 1.0; pi = 0.0; }
+    for (i = 0; i < n; i++) {
+        double *p = v + (size_t)i * ldv + j;
+        if (cplx) {
+            /* multiply by f conj(z_imax) / |z_imax| */
+            double x = p[0], y = p[1];
+            p[0] = f * (x * pr + y * pi);
+            p[1] = f * (y * pr - x * pi);
+        } else {
+            p[0] *= f * pr;
+        }
+    }
+    if (cplx) v[(size_t)imax * ldv + j + 1] = 0.0;
+}
 
+/* The eigen-decomposition of h (n x n, overwritten), normalised vectors in
+ * v; with scaling = 0 the balancing permutes only. ws: 4 n doubles. */
+static int aeroel__eig_core(int n, double *h, double *wr, double *wi, double *v, int ldv, int scaling,
+                            double *ws, int *perm)
+{
+    double *scale = ws, *tau = ws + n, *work = ws + 2 * (size_t)n;
+    int lo, hi, i, j, st;
     /* T = Q^T (D^-1 P^T A P D) Q */
-    aeroel__balance(n, h, n, &lo, &hi, scale, perm);
+    aeroel__balance(n, h, n, &lo, &hi, scale, perm, scaling);
     for (i = 0; i < n; i++) { wr[i] = h[(size_t)i * n + i]; wi[i] = 0.0; }
     aeroel__hessenberg(n, h, n, lo, hi, 1, tau, work);
     aeroel__form_q(n, h, n, lo, hi, tau, v, ldv, work);
     st = aeroel__hqr(n, h, n, lo, hi, 1, v, ldv, wr, wi);
-    if (st != AEROEL_OK) { AEROEL_FREE(h); return st; }
+    if (st != AEROEL_OK) return st;
 
     /* V = P D Q X */
     aeroel__schur_vectors(n, h, n, wr, wi, v, ldv, work);
@@ -3986,45 +4064,122 @@ AEROEL_DEF int aeroel_eig(int n, const double *a, int lda, double *wr,
 
     /* normalise: unit 2-norm, largest-modulus component real and positive */
     for (j = 0; j < n; j++) {
-        int cplx = wi[j] != 0.0 && j + 1 < n, imax = 0;
-        double amax = 0.0, sum = 0.0, pr, pi, pm, f;
-        for (i = 0; i < n; i++) {
-            double m = fabs(v[(size_t)i * ldv + j]);
-            if (cplx) m += fabs(v[(size_t)i * ldv + j + 1]);
-            if (m > amax) amax = m;
-        }
-        f = amax > 0.0 ? 1.0 / amax : 1.0;
-        amax = -1.0;
-        for (i = 0; i < n; i++) {
-            double *p = v + (size_t)i * ldv + j, m;
-            p[0] *= f;
-            m = p[0] * p[0];
-            if (cplx) { p[1] *= f; m += p[1] * p[1]; }
-            sum += m;
-            if (m > amax) { amax = m; imax = i; }
-        }
-        f = sum > 0.0 ? 1.0 / sqrt(sum) : 1.0;
-        pr = v[(size_t)imax * ldv + j];
-        pi = cplx ? v[(size_t)imax * ldv + j + 1] : 0.0;
-        pm = hypot(pr, pi);
-        if (pm > 0.0) { pr /= pm; pi /= pm; } else { pr = 1.0; pi = 0.0; }
-        for (i = 0; i < n; i++) {
-            double *p = v + (size_t)i * ldv + j;
-            if (cplx) {
-                /* multiply by f conj(z_imax) / |z_imax| */
-                double x = p[0], y = p[1];
-                p[0] = f * (x * pr + y * pi);
-                p[1] = f * (y * pr - x * pi);
-            } else {
-                p[0] *= f * pr;
-            }
-        }
-        if (cplx) {
-            v[(size_t)imax * ldv + j + 1] = 0.0;
-            j++;
-        }
+        aeroel__eig_normalise(n, v, ldv, wi, j);
+        if (wi[j] != 0.0 && j + 1 < n) j++;
     }
+    return AEROEL_OK;
+}
+
+/* |A x - lambda x| for eigenpair j of (wr, wi, v) (a pair: columns j, j+1) */
+static double aeroel__eig_residual(int n, const double *a, const double *wr, const double *wi,
+                                   const double *v, int ldv, int j)
+{
+    int cplx = wi[j] != 0.0, i, k;
+    double res = 0.0;
+    for (i = 0; i < n; i++) {
+        double rr = -(wr[j] * v[(size_t)i * ldv + j]), ri = 0.0;
+        if (cplx) {
+            rr += wi[j] * v[(size_t)i * ldv + j + 1];
+            ri = -(wr[j] * v[(size_t)i * ldv + j + 1] + wi[j] * v[(size_t)i * ldv + j]);
+        }
+        for (k = 0; k < n; k++) {
+            rr += a[(size_t)i * n + k] * v[(size_t)k * ldv + j];
+            if (cplx) ri += a[(size_t)i * n + k] * v[(size_t)k * ldv + j + 1];
+        }
+        res += rr * rr + ri * ri;
+    }
+    return sqrt(res);
+}
+
+AEROEL_DEF int aeroel_eig(int n, const double *a, int lda, double *wr,
+                          double *wi, double *v, int ldv)
+{
+    double *h, *hs, *ws, *v2 = NULL, tol;
+    int *perm, i, j, st, e, bad = 0;
+    size_t nn;
+    if (!a || !wr || !wi || !v) return AEROEL_ERR_NULL;
+    if (ldv < n) return AEROEL_ERR_SIZE;
+    if ((st = aeroel__eig_check(n, a, lda)) != AEROEL_OK) return st;
+    nn = (size_t)n * n;
+    h = (double *)AEROEL_MALLOC(sizeof(double) * (2 * nn + 4 * (size_t)n));
+    perm = (int *)AEROEL_MALLOC(sizeof(int) * (size_t)n);
+    if (!h || !perm) { if (h) AEROEL_FREE(h); if (perm) AEROEL_FREE(perm); return AEROEL_ERR_NOMEM; }
+    hs = h + nn;
+    ws = hs + nn;
+    /* always to max|a| ~ 1: the back-substitution's overflow guards then
+       hold for defective eigenvalues too (it once returned NaN vectors for a
+       nilpotent matrix with an entry of 1e60) */
+    e = aeroel__pow2_scale(n, a, lda, h, n, 1);
+    memcpy(hs, h, sizeof(double) * nn);
+    st = aeroel__eig_core(n, h, wr, wi, v, ldv, 1, ws, perm);
+    /* Balancing makes the eigenvalues accurate, but a vector comes back
+     * through D, and a component that D enlarged by 2^k carries the
+     * absolute error eps 2^k: on a matrix graded by 1e-300 the vector can be
+     * wrong. Every pair is checked against the (scaled) matrix; where the
+     * residual exceeds 1e-10 n max|a|, two steps of inverse iteration with
+     * the accurate eigenvalue on the unbalanced matrix recompute it (a
+     * backward-stable solve: residual ~ eps max|a|); kept if better. */
+    tol = 1e-10 * n;
+    for (j = 0; st == AEROEL_OK && j < n; j++) {
+        if (aeroel__eig_residual(n, hs, wr, wi, v, ldv, j) > tol) bad++;
+        if (wi[j] != 0.0) j++;
+    }
+    if (st == AEROEL_OK && bad) {
+        aeroel__cx *T = (aeroel__cx *)AEROEL_MALLOC(sizeof(aeroel__cx) * (nn + (size_t)n));
+        if (!T) { st = AEROEL_ERR_NOMEM; goto done; }
+        v2 = (double *)AEROEL_MALLOC(sizeof(double) * 2 * (size_t)n);
+        if (!v2) { AEROEL_FREE(T); st = AEROEL_ERR_NOMEM; goto done; }
+        for (j = 0; j < n; j++) {
+            int w = wi[j] != 0.0 ? 2 : 1, it, k;
+            double r1 = aeroel__eig_residual(n, hs, wr, wi, v, ldv, j);
+            const double shift = AEROEL__EPS;
+            for (it = 0; it < 2 && r1 > tol; it++) {
+                aeroel__cx *x = T + nn;
+                double nrm = 0.0, r2, xr[2];
+                for (i = 0; i < n; i++) {
+                    for (k = 0; k < n; k++) T[(size_t)i * n + k] = aeroel__cxv(hs[(size_t)i * n + k], 0.0);
+                    /* lambda nudged by eps max|a| keeps the solve regular */
+                    T[(size_t)i * n + i].re -= wr[j] + shift;
+                    T[(size_t)i * n + i].im -= wi[j];
+                    /* the start: the current vector, or (first step) a
+                       generic one, since a wrong vector is often nearly the
+                       vector of another eigenvalue and has no component to
+                       amplify */
+                    x[i] = it ? aeroel__cxv(v[(size_t)i * ldv + j], w == 2 ? v[(size_t)i * ldv + j + 1] : 0.0)
+                              : aeroel__cxv(1.0 + 0.1 * i / n, 0.0);
+                }
+                /* pivots below eps max|a| (max|a| ~ 1 here) are raised to it */
+                if (aeroel__cx_solve(n, T, 1, x, AEROEL__EPS) != AEROEL_OK) break;
+                for (i = 0; i < n; i++) nrm += x[i].re * x[i].re + x[i].im * x[i].im;
+                nrm = sqrt(nrm);
+                if (!(nrm > 0.0) || !aeroel__finite(nrm)) break;
+                for (i = 0; i < n; i++) {   /* keep the old columns to compare */
+                    v2[2 * i] = v[(size_t)i * ldv + j];
+                    v2[2 * i + 1] = w == 2 ? v[(size_t)i * ldv + j + 1] : 0.0;
+                    v[(size_t)i * ldv + j] = x[i].re / nrm;
+                    if (w == 2) v[(size_t)i * ldv + j + 1] = x[i].im / nrm;
+                }
+                r2 = aeroel__eig_residual(n, hs, wr, wi, v, ldv, j);
+                if (!(r2 < r1)) {           /* no better: put the old one back */
+                    for (i = 0; i < n; i++) {
+                        xr[0] = v2[2 * i]; xr[1] = v2[2 * i + 1];
+                        v[(size_t)i * ldv + j] = xr[0];
+                        if (w == 2) v[(size_t)i * ldv + j + 1] = xr[1];
+                    }
+                    break;
+                }
+                r1 = r2;
+            }
+            aeroel__eig_normalise(n, v, ldv, wi, j);
+            if (w == 2) j++;
+        }
+        AEROEL_FREE(T);
+    }
+done:
     AEROEL_FREE(h);
+    AEROEL_FREE(perm);
+    if (v2) AEROEL_FREE(v2);
+    if (st != AEROEL_OK) return st;
     if (e)
         for (i = 0; i < n; i++) { wr[i] = ldexp(wr[i], e); wi[i] = ldexp(wi[i], e); }
     if ((st = aeroel__eig_finite(n, wr, wi)) != AEROEL_OK) return st;
@@ -4208,6 +4363,8 @@ AEROEL_DEF int aeroel_stability(aeroel_aeroelastic *ae, double density, double s
         !aeroel__finite(sr.tol))
         return AEROEL_ERR_NONFINITE;
     if (sr.step <= 0.0 || sr.tol <= 0.0 || sr.mach_to < sr.mach_from) return AEROEL_ERR_VALUE;
+    /* at most 1e6 coarse steps (a step of 1e-300 used to run forever) */
+    if ((sr.mach_to - sr.mach_from) / sr.step > 1e6) return AEROEL_ERR_SIZE;
     f.density = density; f.speed_of_sound = speed_of_sound; f.mach = sr.mach_from;
     if ((s_ = aeroel__check_flow(ae, &f)) != AEROEL_OK) return s_;
     f.mach = sr.mach_to;
@@ -4728,6 +4885,9 @@ AEROEL_DEF int aeroel_divergence(aeroel_aeroelastic *ae, double density, double 
     }
 out:
     AEROEL_FREE(work);
+    /* a speed that under- or overflowed (absurd densities or stiffnesses) */
+    if (s_ == AEROEL_OK && U != INFINITY && !(U > 0.0 && aeroel__finite(U) && aeroel__finite(M)))
+        s_ = AEROEL_ERR_RANGE;
     if (s_ == AEROEL_OK) {
         if (mach) *mach = M;
         if (speed) *speed = U;
@@ -4841,7 +5001,7 @@ static int aeroel__pk_root(const aeroel_aeroelastic *ae, const aeroel_flow *f, a
                 }
                 u[i] = ui;
             }
-            if (aeroel__cx_solve(nd, T, 1, u) != AEROEL_OK) {
+            if (aeroel__cx_solve(nd, T, 1, u, 0.0) != AEROEL_OK) {
                 /* p is an eigenvalue to working precision */
                 break;
             }

@@ -457,7 +457,7 @@ CLI_FN double cli_get(const cli_wing *w, int key, double def)
     return w->set[key] ? w->val[key] : def;
 }
 
-static const char *cli_aero_name(int model)
+CLI_FN const char *cli_aero_name(int model)
 {
     return model == AEROEL_AERO_COMPRESSIBLE ? "compressible"
            : model == AEROEL_AERO_INCOMPRESSIBLE ? "incompressible" : "none";
@@ -605,7 +605,7 @@ CLI_FN void cli_svg_panel(FILE *f, double px, double py, double pw, double ph, c
 {
     double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY, step, ystep, t;
     double L = px + 70, R = px + pw - 15, T = py + 30, B = py + ph - 50, lw, lh, lx0 = 0.0, ly0 = 0.0;
-    int i, j, any = 0;
+    int i, j, any = 0, it, nt;
     for (i = 0; i < ns; i++)
         for (j = 0; j < s[i].n; j++) {
             double xv = s[i].x[j], yv = s[i].y[(size_t)j * (s[i].stride ? s[i].stride : 1)];
@@ -620,8 +620,15 @@ CLI_FN void cli_svg_panel(FILE *f, double px, double py, double pw, double ph, c
     if (ymin_fix == ymin_fix) y0 = ymin_fix;
     if (ymax_fix == ymax_fix) y1 = ymax_fix;
     if (yref == yref) { if (yref < y0) y0 = yref; if (yref > y1) y1 = yref; }
-    if (x1 - x0 <= 1e-300) { x0 -= 0.5; x1 += 0.5; }
-    if (y1 - y0 <= 1e-300 * (1 + fabs(y0))) { double d = fabs(y0) > 0 ? 0.1 * fabs(y0) : 0.5; y0 -= d; y1 += d; }
+    if (!(x1 - x0 < 1e300)) { x0 = x0 < -1e300 ? -1e300 : x0; x1 = x0 + 1e300; }   /* no Inf ranges */
+    if (!(y1 - y0 < 1e300)) { y0 = y0 < -1e300 ? -1e300 : y0; y1 = y0 + 1e300; }
+    /* a range of a few ulps (or none) is widened: ticks need distinct values */
+    if (x1 - x0 <= 1e-9 * (fabs(x0) + fabs(x1)) || x1 - x0 <= 1e-300) {
+        double d = fabs(x0) > 0 ? 0.1 * fabs(x0) : 0.5; x0 -= d; x1 += d;
+    }
+    if (y1 - y0 <= 1e-9 * (fabs(y0) + fabs(y1)) || y1 - y0 <= 1e-300) {
+        double d = fabs(y0) > 0 ? 0.1 * fabs(y0) : 0.5; y0 -= d; y1 += d;
+    }
     step = cli_nice_step(x1 - x0, 6);
     x0 = floor(x0 / step + 1e-9) * step; x1 = ceil(x1 / step - 1e-9) * step;
     ystep = cli_nice_step(y1 - y0, 6);   /* the ticks use the step the ends were rounded to */
@@ -633,14 +640,20 @@ CLI_FN void cli_svg_panel(FILE *f, double px, double py, double pw, double ph, c
     fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\" font-size=\"15\" font-weight=\"bold\">", 0.5 * (L + R), py + 20);
     cli_xml_text(f, title);
     fputs("</text>\n", f);
-    for (t = x0; t <= x1 + 0.5 * step; t += step) {
-        double X = CLI_SX(t);
+    nt = (int)floor((x1 - x0) / step + 0.5);
+    for (it = 0; it <= nt && it <= 100; it++) {   /* by index: t += step can stall */
+        double X;
+        t = x0 + it * step;
+        X = CLI_SX(t);
         fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#ddd\"/>", X, T, X, B);
         fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">%g</text>\n", X, B + 16, fabs(t) < 1e-12 * step ? 0.0 : t);
     }
     step = ystep;
-    for (t = y0; t <= y1 + 0.5 * step; t += step) {
-        double Y = CLI_SY(t);
+    nt = (int)floor((y1 - y0) / step + 0.5);
+    for (it = 0; it <= nt && it <= 100; it++) {
+        double Y;
+        t = y0 + it * step;
+        Y = CLI_SY(t);
         fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#ddd\"/>", L, Y, R, Y);
         fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\">%g</text>\n", L - 5, Y + 4, fabs(t) < 1e-12 * step ? 0.0 : t);
     }

@@ -3,6 +3,9 @@
 # sums them: "N passed, N failed". Exit status non-zero if any test failed.
 #   TESTS=build/tests       the library test runner
 #   SWEEP=build/sweep-matrix  the no-spurious sweep matrix, reduced (optional)
+#   SVG=build/svg-check     the SVG writer on degenerate data (optional)
+#   FUZZ=build/fuzz-replay  prefix of the fuzz targets' replay runners: every
+#                           input that ever crashed or hung (optional)
 #   AEROEL=build/aeroel     the command-line driver (tests/test_cli.sh)
 #   PLOTS=build/plots       the SVG plots to check (optional)
 TESTS=${TESTS:-build/tests}
@@ -23,6 +26,14 @@ suite() {   # name, command...
 }
 suite "library" "$TESTS"
 [ -n "$SWEEP" ] && suite "sweep matrix" "$SWEEP"
+[ -n "$SVG" ] && suite "SVG writer" "$SVG"
+if [ -n "$FUZZ" ]; then
+    for t in linalg api wing analysis; do
+        case $t in wing|analysis) seeds="tests/fuzz/regress/wing examples/wings" ;;
+                   *) seeds="tests/fuzz/regress/$t" ;; esac
+        suite "fuzz regressions ($t)" "$FUZZ-$t" $seeds
+    done
+fi
 suite "header" sh tests/header_check.sh
 suite "command-line driver" sh tests/test_cli.sh
 echo "$total_p passed, $total_f failed"

@@ -1,0 +1,32 @@
+#!/bin/sh
+# tests/fuzz/run.sh BUILD SECONDS TARGET... - libFuzzer runs (make fuzz).
+# Needs clang with -fsanitize=fuzzer; says so and succeeds without it. Each
+# target starts from its regression inputs (and the wing files) and runs
+# under ASan and UBSan for SECONDS; a finding fails the run and is kept in
+# BUILD/fuzz/TARGET/.
+B=$1; T=$2; shift 2
+CC=${FUZZ_CC:-clang}
+if ! echo 'int LLVMFuzzerTestOneInput(const unsigned char*d,unsigned long n){(void)d;(void)n;return 0;}' |
+     $CC -x c -fsanitize=fuzzer - -o "$B/fuzz-probe" 2>/dev/null; then
+    echo "fuzz: $CC has no libFuzzer here; nothing run"
+    exit 0
+fi
+status=0
+for t in "$@"; do
+    out="$B/fuzz/$t"; corpus="$out/corpus"
+    mkdir -p "$corpus"
+    $CC -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all tests/fuzz/fuzz_$t.c \
+        -o "$B/fuzz-$t" -lm || { status=1; continue; }
+    seeds=tests/fuzz/regress/$t
+    case $t in wing|analysis) seeds="tests/fuzz/regress/wing examples/wings" ;; esac
+    for s in $seeds; do [ -d "$s" ] && cp "$s"/* "$corpus"/ 2>/dev/null; done
+    echo "== fuzz $t: $T s"
+    if ! "$B/fuzz-$t" -max_total_time="$T" -timeout=10 -rss_limit_mb=4096 -close_fd_mask=2 -print_final_stats=1 \
+         -artifact_prefix="$out/" "$corpus" > "$out/log" 2>&1; then
+        status=1
+        grep -E "invariant|ERROR|SUMMARY" "$out/log" | head -5
+        echo "fuzz $t: FINDING, see $out/"
+    fi
+    grep -E "^stat::(number_of_executed_units|average_exec_per_sec)|cov: " "$out/log" | tail -3
+done
+exit $status
