@@ -3966,20 +3966,43 @@ static int aeroel__eig_finite(int n, const double *wr, const double *wi)
     return AEROEL_OK;
 }
 
+/* The trace test of a computed spectrum: sum lambda = trace A up to
+ * n eps ||A|| for a backward-stable method (balancing preserves the trace);
+ * 1e-10 n max|a| catches a spectrum that is wrong, not one that is merely
+ * inaccurate. On a matrix spanning 400 decades, balancing's scaling lost
+ * entries to underflow and doubled the dominant eigenvalue. */
+static int aeroel__trace_ok(int n, const double *a, int lda, const double *wr)
+{
+    double tr = 0.0, sum = 0.0, amax = 0.0, t;
+    int i, j;
+    for (i = 0; i < n; i++) {
+        tr += a[(size_t)i * lda + i];
+        sum += wr[i];
+        for (j = 0; j < n; j++) { t = fabs(a[(size_t)i * lda + j]); if (t > amax) amax = t; }
+    }
+    return fabs(sum - tr) <= 1e-10 * n * amax;
+}
+
 AEROEL_DEF int aeroel_eigvals(int n, double *a, int lda, double *wr, double *wi)
 {
-    double *work;
-    int lo, hi, i, st, e;
+    double *work, *copy;
+    int lo, hi, i, st, e, pass;
     if (!a || !wr || !wi) return AEROEL_ERR_NULL;
     if ((st = aeroel__eig_check(n, a, lda)) != AEROEL_OK) return st;
-    work = (double *)AEROEL_MALLOC(sizeof(double) * 2 * (size_t)n);
+    work = (double *)AEROEL_MALLOC(sizeof(double) * (2 * (size_t)n + (size_t)n * n));
     if (!work) return AEROEL_ERR_NOMEM;
-    e = aeroel__pow2_scale(n, a, lda, a, lda, 0);
-    aeroel__balance(n, a, lda, &lo, &hi, NULL, NULL, 1);
-    for (i = 0; i < lo; i++) { wr[i] = a[(size_t)i * lda + i]; wi[i] = 0.0; }
-    for (i = hi + 1; i < n; i++) { wr[i] = a[(size_t)i * lda + i]; wi[i] = 0.0; }
-    aeroel__hessenberg(n, a, lda, lo, hi, 0, NULL, work);
-    st = aeroel__hqr(n, a, lda, lo, hi, 0, NULL, 0, wr, wi);
+    copy = work + 2 * (size_t)n;
+    e = aeroel__pow2_scale(n, a, lda, copy, n, 0);
+    for (pass = 1; pass >= 0; pass--) {   /* balanced; unbalanced if the trace test fails */
+        for (i = 0; i < n; i++) memcpy(a + (size_t)i * lda, copy + (size_t)i * n, sizeof(double) * n);
+        aeroel__balance(n, a, lda, &lo, &hi, NULL, NULL, pass);
+        for (i = 0; i < lo; i++) { wr[i] = a[(size_t)i * lda + i]; wi[i] = 0.0; }
+        for (i = hi + 1; i < n; i++) { wr[i] = a[(size_t)i * lda + i]; wi[i] = 0.0; }
+        aeroel__hessenberg(n, a, lda, lo, hi, 0, NULL, work);
+        st = aeroel__hqr(n, a, lda, lo, hi, 0, NULL, 0, wr, wi);
+        if (st != AEROEL_OK || aeroel__trace_ok(n, copy, n, wr)) break;
+        if (pass == 0) st = AEROEL_ERR_NOCONV;
+    }
     AEROEL_FREE(work);
     if (st != AEROEL_OK) return st;
     if (e)
@@ -4112,6 +4135,11 @@ AEROEL_DEF int aeroel_eig(int n, const double *a, int lda, double *wr,
     e = aeroel__pow2_scale(n, a, lda, h, n, 1);
     memcpy(hs, h, sizeof(double) * nn);
     st = aeroel__eig_core(n, h, wr, wi, v, ldv, 1, ws, perm);
+    if (st == AEROEL_OK && !aeroel__trace_ok(n, hs, n, wr)) {   /* see aeroel__trace_ok */
+        memcpy(h, hs, sizeof(double) * nn);
+        st = aeroel__eig_core(n, h, wr, wi, v, ldv, 0, ws, perm);
+        if (st == AEROEL_OK && !aeroel__trace_ok(n, hs, n, wr)) st = AEROEL_ERR_NOCONV;
+    }
     /* Balancing makes the eigenvalues accurate, but a vector comes back
      * through D, and a component that D enlarged by 2^k carries the
      * absolute error eps 2^k: on a matrix graded by 1e-300 the vector can be
