@@ -550,6 +550,8 @@ typedef struct aeroel_aeroelastic {
     double *mem;                /* precomputed span integrals and scratch */
 } aeroel_aeroelastic;
 
+/* AEROEL_ERR_SIZE for a structure of one function per field (too coarse for
+ * the aeroelastic problem: at least 2) unless the model is AEROEL_AERO_NONE. */
 AEROEL_DEF int aeroel_aeroelastic_init(aeroel_aeroelastic *ae, const aeroel_structure *st,
                                        const aeroel_wing *wing);
 AEROEL_DEF void aeroel_aeroelastic_free(aeroel_aeroelastic *ae);
@@ -2000,7 +2002,8 @@ static int aeroel__check_wing(const aeroel_wing *w)
 AEROEL_DEF int aeroel_lift_slope(const aeroel_wing *wing, double length, double mach,
                                  double *cla)
 {
-    double beta, cl, ce, ar, st;
+    double beta, cl, ce, ar;
+    int st;
     if (!wing || !cla) return AEROEL_ERR_NULL;
     if ((st = aeroel__check_wing(wing)) != AEROEL_OK) return st;
     if (!aeroel__finite(length) || !aeroel__finite(mach)) return AEROEL_ERR_NONFINITE;
@@ -2670,6 +2673,9 @@ AEROEL_DEF int aeroel_aeroelastic_init(aeroel_aeroelastic *ae, const aeroel_stru
     memset(ae, 0, sizeof *ae);
     if (!st || !wing || !st->M) return AEROEL_ERR_NULL;
     if ((s_ = aeroel__check_wing(wing)) != AEROEL_OK) return s_;
+    /* one function per field cannot bend and twist the span into a
+       divergence shape (it answered "no divergence" where n >= 2 diverges) */
+    if (wing->model != AEROEL_AERO_NONE && st->nfun < 2) return AEROEL_ERR_SIZE;
     ae->st = st;
     ae->wing = *wing;
     nd = ae->ndof = st->ndof;

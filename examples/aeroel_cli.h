@@ -511,6 +511,13 @@ CLI_FN int cli_build(const cli_wing *w, int aero_override, cli_model *m)
         p.I_warp = cli_get(w, K_IWARP, 0.0);
         if ((s = aeroel_beam_section(&p, &m->sec)) != AEROEL_OK) {
             int key = p.x_alpha != 0.0 ? K_XALPHA : K_IALPHA;
+            double need = p.mass * (p.x_alpha * p.semichord) * (p.x_alpha * p.semichord);
+            if (s == AEROEL_ERR_VALUE && p.x_alpha != 0.0 && p.semichord > 0.0 && p.I_alpha > 0.0 && p.mass > 0.0 &&
+                p.I_alpha <= need)
+                return cli_error(w->file, w->line[K_IALPHA] ? w->line[K_IALPHA] : w->sec_line[CLI_S_BEAM], "Ialpha",
+                                 "Ialpha = %g kg m^2/m must exceed mass * (xalpha * semichord)^2 = %g: the "
+                                 "inertia about the reference axis includes the CG offset's share",
+                                 p.I_alpha, need);
             return cli_error(w->file, w->line[key] ? w->line[key] : w->sec_line[CLI_S_BEAM], cli_keys[key].name,
                              "the beam section is rejected: %s", aeroel_strerror(s));
         }
@@ -545,6 +552,10 @@ CLI_FN int cli_aero_init(const cli_wing *w, cli_model *m, aeroel_aeroelastic *ae
 {
     int s = aeroel_aeroelastic_init(ae, &m->st, &m->wing);
     if (s == AEROEL_OK) return 0;
+    if (s == AEROEL_ERR_SIZE && m->nfun < 2)
+        return cli_error(w->file, w->line[K_MODES] ? w->line[K_MODES] : 1, "modes",
+                         "%d function per field is too coarse for an aeroelastic analysis (at least 2; "
+                         "the default is %d)", m->nfun, CLI_DEFAULT_MODES);
     if (m->wing.model == AEROEL_AERO_COMPRESSIBLE && !cli_compressible_available())
         return cli_error(w->file, w->line[K_AERO] ? w->line[K_AERO] : (w->sec_line[CLI_S_MODEL] ? w->sec_line[CLI_S_MODEL] : 1),
                          "aero", "compressible: not available in this build (the compressible indicial "

@@ -512,6 +512,60 @@ static void test_vg_tracking(void)
     }
 }
 
+/* issue 8: inputs that once returned OK with Inf, NaN or nonsense, or hung */
+static void test_hardening(void)
+{
+    wingcase w;
+    aeroel_instability r;
+    aeroel_search o;
+    aeroel_section sec;
+    aeroel_structure st;
+    aeroel_beam_props p;
+    aeroel_wing wg;
+    aeroel_flow f = {1e306, 340.0, 0.5};
+    double out[8], M, U;
+    TEST_GROUP("hardening: the reproducers of the fuzzing campaign (issue 8)");
+    memset(&p, 0, sizeof p);
+    p.EI = 9.77e6; p.GJ = 0.987e6; p.mass = 35.71; p.I_alpha = 8.64;
+    CHECK_STATUS(aeroel_beam_section(&p, &sec), AEROEL_OK);
+    /* a wing of length 1e-300 "could not diverge" (speed Inf, status OK) */
+    CHECK_STATUS(aeroel_structure_init(&st, &sec, 1e-300, 4), AEROEL_ERR_RANGE);
+    CHECK_STATUS(aeroel_structure_init(&st, &sec, 2e4, 4), AEROEL_ERR_RANGE);
+    /* one function per field answered "no divergence" where n >= 2 diverges */
+    CHECK_STATUS(aeroel_structure_init(&st, &sec, 6.0, 1), AEROEL_OK);
+    memset(&wg, 0, sizeof wg);
+    wg.semichord = 0.9; wg.a = -0.34;
+    {
+        aeroel_aeroelastic ae;
+        CHECK_STATUS(aeroel_aeroelastic_init(&ae, &st, &wg), AEROEL_ERR_SIZE);
+        wg.model = AEROEL_AERO_NONE;
+        CHECK_STATUS(aeroel_aeroelastic_init(&ae, &st, &wg), AEROEL_OK);
+        aeroel_aeroelastic_free(&ae);
+        wg.model = AEROEL_AERO_COMPRESSIBLE;
+    }
+    aeroel_structure_free(&st);
+    /* sweep -89 deg through the API */
+    wg.sweep_deg = -89.0;
+    CHECK_STATUS(aeroel_strip_response(&wg, 6.0, &f, 0.5, out), AEROEL_ERR_RANGE);
+    wg.sweep_deg = 0.0;
+    /* absurd density: the loads overflow */
+    CHECK_STATUS(aeroel_strip_response(&wg, 6.0, &f, 0.5, out), AEROEL_ERR_RANGE);
+    /* Possio about an axis 1e300 semichords away */
+    CHECK_STATUS(aeroel_possio(0.4, 0.5, 1e300, 0, out), AEROEL_ERR_RANGE);
+    /* a step of 1e-300 never returned */
+    CHECK_STATUS(goland(&w, AEROEL_AERO_INCOMPRESSIBLE, 4), AEROEL_OK);
+    memset(&o, 0, sizeof o);
+    o.step = 1e-300;
+    CHECK_STATUS(aeroel_stability(&w.ae, 1.225, 340.3, &o, &r), AEROEL_ERR_SIZE);
+    /* an absurd density whose divergence speed underflowed to 0 with OK */
+    {
+        int s = aeroel_divergence(&w.ae, 8e298, 340.0, &M, &U);
+        CHECK(s == AEROEL_ERR_RANGE || (s == AEROEL_OK && U > 0.0 && isfinite(U)),
+              "divergence at rho = 8e298: status %d, speed %g", s, s == AEROEL_OK ? U : 0.0);
+    }
+    wing_close(&w);
+}
+
 void test_aero(void)
 {
     test_theodorsen();
@@ -521,6 +575,7 @@ void test_aero(void)
     test_forward_sweep();
     test_critical_mode();
     test_vg_tracking();
+    test_hardening();
     test_divergence();
     test_aero_errors();
 }

@@ -320,8 +320,15 @@ base | sed 's/^length = .*/length = 1e300/' | mk huge_len; expect_err huge_len 3
 base | sed 's/^modes = .*/modes = 100000/' | mk huge_modes; expect_err huge_modes 15 modes
 base | sed 's/^modes = .*/modes = 0/' | mk zero_modes; expect_err zero_modes 15 modes
 base | sed 's/^GJ = .*/GJ = 1\nGJ = 2/' | mk duplicate; expect_err duplicate 10 GJ
-base | sed 's/^Ialpha = .*/Ialpha = 8.64\nxalpha = 0.9/' | mk cg_off; expect_err cg_off 12 xalpha
-base | sed 's/^Ialpha = .*/Ialpha = 0.01\nxalpha = 0.5/' | mk cg_inertia; expect_err cg_inertia '*' xalpha
+# I_alpha about the axis must exceed m (x_alpha b)^2: the message names
+# Ialpha and says exactly that (issue 8, 11)
+base | sed 's/^Ialpha = .*/Ialpha = 8.64\nxalpha = 0.9/' | mk cg_off; expect_err cg_off 11 Ialpha
+check "cg_off: the message gives the bound" grep -q "must exceed mass \* (xalpha \* semichord)^2 = 24.18" "$T/e"
+base | sed 's/^Ialpha = .*/Ialpha = 0.01\nxalpha = 0.5/' | mk cg_inertia; expect_err cg_inertia '*' Ialpha
+# one function per field is refused for the aeroelastic analyses, kept for modes
+base | sed 's/^modes = .*/modes = 1/' | mk one_fun; expect_err one_fun '*' modes flutter
+"$AEROEL" modes "$T/one_fun.ini" >"$T/o" 2>"$T/e"
+check "modes = 1: the natural modes still work" [ $? -eq 0 ]
 base | sed 's/^Ialpha = .*/Ialpha = 8.64\nGA = 1e9/' | mk ga_no_irot; expect_err ga_no_irot 12 GA
 base | sed 's/^\[beam\]//' | mk outside; printf 'x = 1\n' | cat - "$T/outside.ini" >"$T/outside2.ini"
 mv "$T/outside2.ini" "$T/outside.ini";                expect_err outside 1 x
