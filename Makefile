@@ -4,11 +4,11 @@ CFLAGS  ?= -std=c99 -O2 -Wall -Wextra -pedantic
 LDLIBS  = -lm
 B       = build
 TESTS   = tests/run.c tests/test_structure.c tests/test_exact.c tests/test_eig.c tests/test_possio.c tests/test_indicial.c tests/test_aero.c tests/test_paper.c tests/test_response.c tests/test_alloc.c
-EXAMPLES = $(B)/structure $(B)/embed $(B)/response $(B)/aeroel $(B)/tn2121 $(B)/aeroel-plots
+EXAMPLES = $(B)/structure $(B)/embed $(B)/parallel-serial $(B)/response $(B)/aeroel $(B)/tn2121 $(B)/aeroel-plots
 CLI_DEPS = aeroel.h examples/aeroel_cli.h
 FIGS    = fig3 fig5 fig6 fig13 fig14 fig15 loads
 
-.PHONY: all run test test-lib test-cli plots sanitize valgrind bench clean indicial-table sweep-check fuzz
+.PHONY: all run test test-lib test-cli plots sanitize valgrind bench clean indicial-table sweep-check fuzz lint tsan parallel
 all: $(EXAMPLES) $(B)/tests $(B)/sweep-matrix $(B)/svg-check
 
 $(B):
@@ -16,6 +16,9 @@ $(B):
 
 $(B)/structure: examples/structure.c aeroel.h | $(B)
 	$(CC) $(CFLAGS) -I. examples/structure.c -o $@ $(LDLIBS)
+
+$(B)/parallel-serial: examples/parallel.c aeroel.h | $(B)
+	$(CC) $(CFLAGS) -I. examples/parallel.c -o $@ $(LDLIBS)
 
 $(B)/embed: examples/embed.c aeroel.h | $(B)
 	$(CC) $(CFLAGS) -I. examples/embed.c -o $@ $(LDLIBS)
@@ -40,6 +43,10 @@ FUZZ_TARGETS = linalg api wing analysis
 $(B)/fuzz-replay-%: tests/fuzz/fuzz_%.c tests/fuzz/standalone.c tests/fuzz/fuzz.h $(CLI_DEPS) | $(B)
 	$(CC) $(CFLAGS) tests/fuzz/fuzz_$*.c tests/fuzz/standalone.c -o $@ $(LDLIBS)
 
+# the thread test needs POSIX threads; without them make test goes on without it
+$(B)/thread-check: tests/test_threads.c aeroel.h | $(B)
+	-$(CC) $(CFLAGS) -pthread tests/test_threads.c -o $@ $(LDLIBS)
+
 $(B)/svg-check: tests/test_svg.c $(CLI_DEPS) | $(B)
 	$(CC) $(CFLAGS) tests/test_svg.c -o $@ $(LDLIBS)
 
@@ -54,9 +61,24 @@ run: $(B)/structure $(B)/tn2121
 
 # Every test: the library's, then the command-line driver's (whose last line
 # sums both).
-test: $(B)/tests $(B)/aeroel $(B)/sweep-matrix $(B)/svg-check $(FUZZ_TARGETS:%=$(B)/fuzz-replay-%) plots
+test: $(B)/tests $(B)/aeroel $(B)/sweep-matrix $(B)/svg-check $(B)/thread-check $(FUZZ_TARGETS:%=$(B)/fuzz-replay-%) plots
 	TESTS=$(B)/tests SWEEP=$(B)/sweep-matrix SVG=$(B)/svg-check FUZZ=$(B)/fuzz-replay AEROEL=$(B)/aeroel \
-	    PLOTS=$(B)/plots sh tests/run_all.sh
+	    THREADS=$(B)/thread-check PLOTS=$(B)/plots sh tests/run_all.sh
+
+# the parallel parametric study (OpenMP where the compiler has it)
+parallel: | $(B)
+	$(CC) $(CFLAGS) -fopenmp -I. examples/parallel.c -o $(B)/parallel $(LDLIBS) 2>/dev/null || \
+	    $(CC) $(CFLAGS) -I. examples/parallel.c -o $(B)/parallel $(LDLIBS)
+	./$(B)/parallel
+
+# the thread test under ThreadSanitizer
+tsan: | $(B)
+	$(CC) -std=c99 -O1 -g -fsanitize=thread -pthread tests/test_threads.c -o $(B)/thread-check-tsan $(LDLIBS)
+	./$(B)/thread-check-tsan
+
+# cppcheck and clang-tidy, no finding allowed
+lint:
+	sh tests/lint.sh
 
 # libFuzzer runs of FUZZ_TIME seconds per target (clang); new findings land
 # in build/fuzz/; copy each into tests/fuzz/regress/TARGET/ with its fix.

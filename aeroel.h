@@ -1402,7 +1402,7 @@ AEROEL_DEF int aeroel_structure_init(aeroel_structure *st, const aeroel_section 
     nd = st->ndof;
     nn = (size_t)nd * nd;
     nq = n + 4;                      /* integrands are polynomials of degree <= 2n + 2 */
-    st->M = (double *)AEROEL_MALLOC(sizeof(double) * (5 * nn + 2 * nq + 16 * nd));
+    st->M = (double *)AEROEL_MALLOC(sizeof(double) * (5 * nn + 2 * (size_t)nq + 16 * (size_t)nd));
     if (!st->M) return AEROEL_ERR_NOMEM;
     memset(st->M, 0, sizeof(double) * 5 * nn);
     st->K = st->M + nn;
@@ -1410,9 +1410,9 @@ AEROEL_DEF int aeroel_structure_init(aeroel_structure *st, const aeroel_section 
     xg = st->Kpart + 3 * nn;
     wg = xg + nq;
     B = wg + nq;
-    N = B + 4 * nd;
-    DB = N + 4 * nd;
-    RN = DB + 4 * nd;
+    N = B + 4 * (size_t)nd;
+    DB = N + 4 * (size_t)nd;
+    RN = DB + 4 * (size_t)nd;
     /* strain energy density 1/2 e^T D e, e = (tx', phi', phi'', g), split
      * into parts with the couplings shared equally (Eq. 53-55) */
     memset(D, 0, sizeof D);
@@ -1441,7 +1441,7 @@ AEROEL_DEF int aeroel_structure_init(aeroel_structure *st, const aeroel_section 
                 }
             for (i = 0; i < nd; i++)
                 for (j = 0; j < nd; j++) {
-                    const double *bi = B + 4 * i, *dj = DB + 4 * j;
+                    const double *bi = B + 4 * (size_t)i, *dj = DB + 4 * (size_t)j;
                     Kp[(size_t)i * nd + j] += wq * (bi[0] * dj[0] + bi[1] * dj[1] + bi[2] * dj[2] + bi[3] * dj[3]);
                 }
         }
@@ -1453,7 +1453,7 @@ AEROEL_DEF int aeroel_structure_init(aeroel_structure *st, const aeroel_section 
             }
         for (i = 0; i < nd; i++)
             for (j = 0; j < nd; j++) {
-                const double *ni = N + 4 * i, *rj = RN + 4 * j;
+                const double *ni = N + 4 * (size_t)i, *rj = RN + 4 * (size_t)j;
                 st->M[(size_t)i * nd + j] += wq * (ni[0] * rj[0] + ni[1] * rj[1] + ni[2] * rj[2] + ni[3] * rj[3]);
             }
     }
@@ -2094,11 +2094,13 @@ static void aeroel__bessel01(double x, double *j0, double *j1, double *y0, doubl
         for (n = nstart; n >= 1; n--) {         /* jc = J_n, jp = J_{n+1} */
             double jn = 2.0 * n / x * jc - jp;
             if (n % 2 == 0) {
+                int h = n / 2;
                 norm += 2.0 * jc;
-                s0 += ((n / 2) & 1 ? -1.0 : 1.0) * jc / (n / 2);
+                s0 += (h & 1 ? -1.0 : 1.0) * jc / h;
             } else {                             /* J_{2k-1}, k = (n+1)/2; J_{2k+1}, k = (n-1)/2 */
-                s1 += (((n + 1) / 2) & 1 ? -1.0 : 1.0) * jc / ((n + 1) / 2);
-                if (n > 1) s1 -= (((n - 1) / 2) & 1 ? -1.0 : 1.0) * jc / ((n - 1) / 2);
+                int hu = (n + 1) / 2, hl = (n - 1) / 2;
+                s1 += (hu & 1 ? -1.0 : 1.0) * jc / hu;
+                if (n > 1) s1 -= (hl & 1 ? -1.0 : 1.0) * jc / hl;
                 else jone = jc;
             }
             jp = jc;
@@ -2337,7 +2339,7 @@ static int aeroel__possio_solve(double mach, double k, int nterms, aeroel__cx re
         aeroel__cx *row = A + (size_t)j * N;
         row[0] = aeroel__cxv(-0.5 * p.beta, 0.0);
         for (n = 1; n < N; n++) row[n] = aeroel__cxv(0.5 * p.beta * cos(n * ph), 0.0);
-        B[2 * j] = aeroel__cxv(1.0, 0.0);
+        B[2 * (size_t)j] = aeroel__cxv(1.0, 0.0);
         B[2 * j + 1] = aeroel__cxv(-cos(ph), 0.0);
         for (side = 0; side < 2; side++) {
             double span = side == 0 ? ph : AEROEL__PI - ph, Xprev = 0.0;
@@ -2366,9 +2368,9 @@ static int aeroel__possio_solve(double mach, double k, int nterms, aeroel__cx re
     if (st == AEROEL_OK)
         for (j = 0; j < 2; j++) {
             aeroel__cx c0 = B[j], c1 = B[2 + j], c2 = N > 2 ? B[4 + j] : aeroel__cxv(0.0, 0.0);
-            res[2 * j] = aeroel__cxadd(aeroel__cxs(c0, AEROEL__PI), aeroel__cxs(c1, 0.5 * AEROEL__PI));
+            res[2 * (size_t)j] = aeroel__cxadd(aeroel__cxs(c0, AEROEL__PI), aeroel__cxs(c1, 0.5 * AEROEL__PI));
             res[2 * j + 1] = aeroel__cxadd(aeroel__cxs(c0, -0.5 * AEROEL__PI), aeroel__cxs(c2, -0.25 * AEROEL__PI));
-            if (!aeroel__finite(res[2 * j].re) || !aeroel__finite(res[2 * j].im) ||
+            if (!aeroel__finite(res[2 * (size_t)j].re) || !aeroel__finite(res[2 * (size_t)j].im) ||
                 !aeroel__finite(res[2 * j + 1].re) || !aeroel__finite(res[2 * j + 1].im))
                 st = AEROEL_ERR_NONFINITE;
         }
@@ -2402,7 +2404,7 @@ AEROEL_DEF int aeroel_possio(double mach, double k, double a, int nterms, double
     Q[3] = aeroel__cxadd(aeroel__cxmul(f1, r[1]), aeroel__cxmul(f2, r[3]));
     Q[2] = aeroel__cxs(aeroel__cxsub(Q[2], aeroel__cxs(Q[0], a)), -0.5);
     Q[3] = aeroel__cxs(aeroel__cxsub(Q[3], aeroel__cxs(Q[1], a)), -0.5);
-    for (i = 0; i < 4; i++) { out[2 * i] = Q[i].re; out[2 * i + 1] = Q[i].im; }
+    for (i = 0; i < 4; i++) { out[2 * (size_t)i] = Q[i].re; out[2 * (size_t)i + 1] = Q[i].im; }
     for (i = 0; i < 8; i++)
         if (!aeroel__finite(out[i])) return AEROEL_ERR_RANGE;
     return AEROEL_OK;
@@ -2427,7 +2429,7 @@ AEROEL_DEF int aeroel_possio_indicial(double mach, double k, int nterms, double 
     if ((st = aeroel__possio_check(mach, k, nterms)) != AEROEL_OK) return st;
     if ((st = aeroel__possio_solve(mach, k, nterms, r)) != AEROEL_OK) return st;
     aeroel__possio_to_indicial(r, f);
-    for (i = 0; i < 4; i++) { F[2 * i] = f[i].re; F[2 * i + 1] = f[i].im; }
+    for (i = 0; i < 4; i++) { F[2 * (size_t)i] = f[i].re; F[2 * (size_t)i + 1] = f[i].im; }
     for (i = 0; i < 8; i++)
         if (!aeroel__finite(F[i])) return AEROEL_ERR_RANGE;
     return AEROEL_OK;
@@ -2703,7 +2705,7 @@ AEROEL_DEF int aeroel_aeroelastic_init(aeroel_aeroelastic *ae, const aeroel_stru
     for (q = 0; q < nq; q++) {
         double z = 0.5 * st->length * (1.0 + xg[q]), wq = 0.5 * st->length * wg[q];
         double ch[4 * 3 * AEROEL_MAX_FUNCS];     /* channel values per dof */
-        double f[AEROEL_MAX_FUNCS], df[AEROEL_MAX_FUNCS];
+        double f[AEROEL_MAX_FUNCS] = {0}, df[AEROEL_MAX_FUNCS] = {0};
         int k, n = st->nfun;
         memset(ch, 0, sizeof(double) * 4 * nd);
         aeroel_basis_eval(st->basis_v, n, st->length, z, f, df, NULL);
@@ -2890,7 +2892,7 @@ AEROEL_DEF int aeroel_state_matrix(aeroel_aeroelastic *ae, const aeroel_flow *fl
         for (g = 0; g < ld.ninput; g++)
             for (k = 0; k < ld.nlag; k++)
                 for (m = 0; m < nl; m++)
-                    E[(size_t)j * nls + (g * ld.nlag + k) * nl + m] =
+                    E[(size_t)j * nls + (size_t)(g * ld.nlag + k) * nl + m] =
                         ld.e[0][g][k] * P[(size_t)AEROEL__CV * nd * nl + (size_t)j * nl + m] +
                         ld.e[1][g][k] * P[(size_t)AEROEL__CP * nd * nl + (size_t)j * nl + m];
     /* the structural rows: R = M^-1 [-K, -C, E] */
@@ -3427,7 +3429,7 @@ static void aeroel__form_q(int n, double *a, int lda, int lo, int hi,
         r[i] = 1.0;
     }
     for (k = hi - 2; k >= lo; k--) {
-        int m = hi - k, nc = hi - k;         /* rows and columns k+1..hi */
+        int m = hi - k, nc = m;              /* rows and columns k+1..hi */
         double t = tau[k], *w = work;
         if (t == 0.0) continue;
         /* w = v^T Q(k+1:hi, k+1:hi), v(0) = 1, v(i) = a(k+1+i, k) */
@@ -3466,7 +3468,7 @@ static void aeroel__std2x2(double *pa, double *pb, double *pc, double *pd,
                            double *rt2i, double *pcs, double *psn)
 {
     double a = *pa, b = *pb, c = *pc, d = *pd, cs = 1.0, sn = 0.0;
-    if (c == 0.0) {
+    if (c == 0.0) { /* NOLINT(bugprone-branch-clone): the empty branch documents the case */
         /* already triangular */
     } else if (b == 0.0) {
         /* swap rows and columns: [d -c; 0 a] */
@@ -4188,7 +4190,7 @@ AEROEL_DEF int aeroel_eig(int n, const double *a, int lda, double *wr,
                 nrm = sqrt(nrm);
                 if (!(nrm > 0.0) || !aeroel__finite(nrm)) break;
                 for (i = 0; i < n; i++) {   /* keep the old columns to compare */
-                    v2[2 * i] = v[(size_t)i * ldv + j];
+                    v2[2 * (size_t)i] = v[(size_t)i * ldv + j];
                     v2[2 * i + 1] = w == 2 ? v[(size_t)i * ldv + j + 1] : 0.0;
                     v[(size_t)i * ldv + j] = x[i].re / nrm;
                     if (w == 2) v[(size_t)i * ldv + j + 1] = x[i].im / nrm;
@@ -4196,7 +4198,7 @@ AEROEL_DEF int aeroel_eig(int n, const double *a, int lda, double *wr,
                 r2 = aeroel__eig_residual(n, hs, wr, wi, v, ldv, j);
                 if (!(r2 < r1)) {           /* no better: put the old one back */
                     for (i = 0; i < n; i++) {
-                        xr[0] = v2[2 * i]; xr[1] = v2[2 * i + 1];
+                        xr[0] = v2[2 * (size_t)i]; xr[1] = v2[2 * (size_t)i + 1];
                         v[(size_t)i * ldv + j] = xr[0];
                         if (w == 2) v[(size_t)i * ldv + j + 1] = xr[1];
                     }
@@ -4265,6 +4267,15 @@ static void aeroel__vec_shares(const aeroel_structure *st, const double *v, int 
     aeroel_structure_energy(st, qi, pi);
     tot = pr[0] + pr[1] + pr[2] + pi[0] + pi[1] + pi[2];
     for (k = 0; k < 3; k++) share[k] = tot > 0.0 ? (pr[k] + pi[k]) / tot : 0.0;
+}
+
+/* res->code = s (at most 3 characters) */
+static void aeroel__set_code(char code[4], const char *s)
+{
+    size_t n = strlen(s);
+    if (n > 3) n = 3;
+    memcpy(code, s, n);
+    code[n] = '\0';
 }
 
 /* The convergence guard of aeroel_instability: the natural mode with the
@@ -4345,7 +4356,7 @@ static int aeroel__coalescence(aeroel_aeroelastic *ae, double density, double so
     for (i = 0; i < AEROEL__COAL_PATH; i++) mach[i] = m0 + (m1 - m0) * i / (AEROEL__COAL_PATH - 1.0);
     sg = (double *)AEROEL_MALLOC(sizeof(double) * 2 * AEROEL__COAL_PATH * (size_t)nm);
     if (!sg) return AEROEL_ERR_NOMEM;
-    om = sg + AEROEL__COAL_PATH * nm;
+    om = sg + (size_t)AEROEL__COAL_PATH * nm;
     s_ = aeroel__vg_track(ae, density, sos, AEROEL__COAL_PATH, mach, nm, sg, om, 1.0);
     res->nclassify = AEROEL__COAL_PATH;
     if (s_ == AEROEL_OK) {
@@ -4382,7 +4393,7 @@ AEROEL_DEF int aeroel_stability(aeroel_aeroelastic *ae, double density, double s
     int ns, s_ = AEROEL_OK, side = 0, it, i, k, found;
     if (!res) return AEROEL_ERR_NULL;
     memset(res, 0, sizeof *res);
-    strcpy(res->code, "-");
+    aeroel__set_code(res->code, "-");
     if (!ae || !ae->mem) return AEROEL_ERR_NULL;
     sr.mach_from = 0.05; sr.step = 0.1; sr.tol = 1e-4; sr.skip_coalescence = 0;
     sr.mach_to = ae->wing.model == AEROEL_AERO_COMPRESSIBLE ? AEROEL_INDICIAL_MACH_MAX : 0.95;
@@ -4492,7 +4503,7 @@ AEROEL_DEF int aeroel_stability(aeroel_aeroelastic *ae, double density, double s
             et += fld[3] * fld[3];
             eb += tl * tl * fld[1] * fld[1];
         }
-        strcpy(res->code, et >= eb ? "DT" : "DB");
+        aeroel__set_code(res->code, et >= eb ? "DT" : "DB");
     } else {
         res->type = AEROEL_FLUTTER;
         if (!sr.skip_coalescence &&
@@ -4500,9 +4511,9 @@ AEROEL_DEF int aeroel_stability(aeroel_aeroelastic *ae, double density, double s
                                       res)) != AEROEL_OK)
             goto done;
         if (res->share[1] >= res->share[0] + res->share[2])
-            strcpy(res->code, res->coalescence ? "TD" : "PT");
+            aeroel__set_code(res->code, res->coalescence ? "TD" : "PT");
         else
-            strcpy(res->code, res->coalescence ? "BD" : "PB");
+            aeroel__set_code(res->code, res->coalescence ? "BD" : "PB");
     }
 done:
     AEROEL_FREE(A);
@@ -5064,7 +5075,7 @@ AEROEL_DEF int aeroel_flutter_pk(aeroel_aeroelastic *ae, double density, double 
     int nd, nb, s_, i, j, k, found = -1;
     if (!res) return AEROEL_ERR_NULL;
     memset(res, 0, sizeof *res);
-    strcpy(res->code, "-");
+    aeroel__set_code(res->code, "-");
     if (!ae || !ae->mem) return AEROEL_ERR_NULL;
     if (ae->wing.model == AEROEL_AERO_NONE) return AEROEL_ERR_VALUE;
     sr.mach_from = 0.05; sr.step = 0.05; sr.tol = 1e-4; sr.skip_coalescence = 1;
@@ -5150,13 +5161,13 @@ AEROEL_DEF int aeroel_flutter_pk(aeroel_aeroelastic *ae, double density, double 
     res->frequency = fabs(pb[found].im);
     {
         double v[2 * 3 * AEROEL_MAX_FUNCS];
-        for (i = 0; i < nd; i++) { v[2 * i] = xb[(size_t)found * nd + i].re; v[2 * i + 1] = xb[(size_t)found * nd + i].im; }
+        for (i = 0; i < nd; i++) { v[2 * (size_t)i] = xb[(size_t)found * nd + i].re; v[2 * (size_t)i + 1] = xb[(size_t)found * nd + i].im; }
         aeroel__vec_shares(ae->st, v, 2, 0, 1, res->share);
         if ((s_ = aeroel__branch(ae->st, v, 2, 0, 1, res)) != AEROEL_OK) goto done;
     }
     res->eig_re = pb[found].re;
     res->eig_im = fabs(pb[found].im);
-    strcpy(res->code, res->share[1] >= res->share[0] + res->share[2] ? "PT" : "PB");
+    aeroel__set_code(res->code, res->share[1] >= res->share[0] + res->share[2] ? "PT" : "PB");
 done:
     AEROEL_FREE(mem);
     return s_;
@@ -5537,7 +5548,7 @@ static int aeroel__resp_sample(aeroel__resp *w, double t, const double *X, const
         }
         for (g = 0; g < ld->ninput; g++)
             for (k = 0; k < ld->nlag; k++) {
-                const double *wv = X + 2 * nd + (g * ld->nlag + k) * nl;
+                const double *wv = X + 2 * (size_t)nd + (size_t)(g * ld->nlag + k) * nl;
                 double W = 0.0;
                 for (m = 0; m < nl; m++) W += P[m] * wv[m];
                 Lf += ld->e[0][g][k] * W;
@@ -5635,7 +5646,7 @@ AEROEL_DEF int aeroel_response(aeroel_aeroelastic *ae, const aeroel_flow *flow,
     /* one block for the rest */
     aeroel__runs_scan(ns, A, NULL, &nrun, &nval);
     nbuf = 9 * (size_t)ns + (size_t)nd * nd + nd + nl + 2 * (size_t)nq + 2 * (size_t)nq * n +
-           (size_t)nq * nl + (size_t)nst * (5 * (size_t)nd + nl + 2 * AEROEL_RESPONSE_NVAL) + nval;
+           (size_t)nq * nl + (size_t)nst * (5 * (size_t)nd + nl + 2 * (size_t)AEROEL_RESPONSE_NVAL) + nval;
     buf = (double *)AEROEL_MALLOC(sizeof(double) * nbuf);
     R.rowptr = (int *)AEROEL_MALLOC(sizeof(int) * ((size_t)ns + 1 + 2 * (size_t)nrun));
     if (!buf || !R.rowptr) { s_ = AEROEL_ERR_NOMEM; goto done; }

@@ -205,8 +205,8 @@ static int parse_opts(int argc, char **argv, opts *o)
         help_main(stdout);
         exit(0);
     }
-    if (strcmp(o->cmd, "modes") && strcmp(o->cmd, "flutter") && strcmp(o->cmd, "divergence") &&
-        strcmp(o->cmd, "vg") && strcmp(o->cmd, "response"))
+    if (strcmp(o->cmd, "modes") != 0 && strcmp(o->cmd, "flutter") != 0 && strcmp(o->cmd, "divergence") != 0 &&
+        strcmp(o->cmd, "vg") != 0 && strcmp(o->cmd, "response") != 0)
         return usage("unknown command '%s'", o->cmd);
     for (i = 2; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
@@ -224,7 +224,7 @@ static int parse_opts(int argc, char **argv, opts *o)
                 if (cli_strieq(v, "pk") || cli_strieq(v, "p-k")) o->pk = 1;
                 else if (cli_strieq(v, "state") || cli_strieq(v, "state-space")) o->pk = 0;
                 else return usage("--method: '%s' is not state or pk", v);
-                if (strcmp(o->cmd, "flutter")) return usage("--method applies to 'flutter' only%s", "");
+                if (strcmp(o->cmd, "flutter") != 0) return usage("--method applies to 'flutter' only%s", "");
             } else if (!strcmp(a, "--from")) { r = opt_num(a, v, &o->from); o->has_from = 1; }
             else if (!strcmp(a, "--to")) { r = opt_num(a, v, &o->to); o->has_to = 1; }
             else if (!strcmp(a, "--step")) { r = opt_num(a, v, &o->step); o->has_step = 1; }
@@ -255,7 +255,7 @@ static int parse_opts(int argc, char **argv, opts *o)
         if (o->svg && !isvg && !isre) return usage("--svg does not apply to '%s'", o->cmd);
         if ((o->has_mach || o->has_time || o->has_dt || o->init) && !isre)
             return usage("--mach/--time/--dt/--init do not apply to '%s'", o->cmd);
-        if (o->has_count && strcmp(o->cmd, "modes")) return usage("--count does not apply to '%s'", o->cmd);
+        if (o->has_count && strcmp(o->cmd, "modes") != 0) return usage("--count does not apply to '%s'", o->cmd);
         if (o->shape && !isfl) return usage("--shape does not apply to '%s'", o->cmd);
     }
     return 0;

@@ -169,10 +169,10 @@ static char *cli_trim(char *s)
 static const char *cli_show(const char *s)
 {
     static char buf[48];
-    size_t i;
-    for (i = 0; s[i] && i < 40; i++) buf[i] = isprint((unsigned char)s[i]) ? s[i] : '?';
-    if (s[i]) { buf[i++] = '.'; buf[i++] = '.'; buf[i++] = '.'; }
-    buf[i] = '\0';
+    size_t i, n = strlen(s), m = n > 40 ? 40 : n;
+    for (i = 0; i < m; i++) buf[i] = isprint((unsigned char)s[i]) ? s[i] : '?';
+    if (n > m) { buf[m++] = '.'; buf[m++] = '.'; buf[m++] = '.'; }
+    buf[m] = '\0';
     return buf;
 }
 

@@ -64,7 +64,7 @@ static int instability(cli_wing *w, double theta, double sweep, int model, point
     cli_model_free(&m);
     if (s != AEROEL_OK) { fprintf(stderr, "plots: theta %g sweep %g: %s\n", theta, sweep, aeroel_strerror(s)); return 0; }
     p->type = r.type;
-    strcpy(p->code, r.code);
+    snprintf(p->code, sizeof p->code, "%s", r.code);
     if (r.type != AEROEL_STABLE) { p->mach = r.mach; p->freq = r.frequency; }
     return 0;
 }
@@ -194,7 +194,7 @@ static int fig13(const char *dir)
     FILE *c, *g;
     int i, k, st, model = cli_compressible_available() ? AEROEL_AERO_COMPRESSIBLE : AEROEL_AERO_INCOMPRESSIBLE;
     if (load("table5_m70_a045.ini", &w) || cli_build(&w, model, &m)) return 1;
-    if ((st = aeroel_aeroelastic_init(&ae, &m.st, &m.wing)) != AEROEL_OK) { cli_model_free(&m); return 1; }
+    if (aeroel_aeroelastic_init(&ae, &m.st, &m.wing) != AEROEL_OK) { cli_model_free(&m); return 1; }
     for (i = 0; i < NM; i++) { mach[i] = 0.05 + 0.75 * i / (NM - 1); spd[i] = mach[i] * m.speed_of_sound; }
     st = aeroel_vg(&ae, m.density, m.speed_of_sound, NM, mach, NK, sig, om);
     aeroel_aeroelastic_free(&ae);

@@ -20,7 +20,7 @@
  * level (rho = 1.225 kg/m^3, a = 340 m/s), compressible aerodynamics with
  * Diederich's slope (the defaults); the incompressible model is used, and
  * said so in summary.csv, if the compressible indicial fit is unavailable. */
-#define _POSIX_C_SOURCE 200112L /* mkdir */
+#define _POSIX_C_SOURCE 200112L /* mkdir */ /* NOLINT(bugprone-reserved-identifier): a feature-test macro */
 #define AEROEL_IMPLEMENTATION
 #include "aeroel.h"
 #include <errno.h>
@@ -133,7 +133,7 @@ int main(int argc, char **argv)
          * default search to 0.95 returns AEROEL_ERR_RANGE) */
         memset(&sr, 0, sizeof sr);
         sr.mach_to = 0.9;
-        if ((s = aeroel_stability(&ae, 1.225, 340.0, &sr, &ins)) != AEROEL_OK) {
+        if (aeroel_stability(&ae, 1.225, 340.0, &sr, &ins) != AEROEL_OK) {
             memset(&ins, 0, sizeof ins);
             strcpy(ins.code, "?");
         }

@@ -114,8 +114,8 @@ static void analyse(const char *path, int model, int swap, double Mexp, result *
         sr.mach_to = model == AEROEL_AERO_COMPRESSIBLE ? CLI_MACH_MAX : 0.95;
         s = aeroel_stability(&ae, m.density, a, &sr, &ins);
         if (s != AEROEL_OK) snprintf(r->why, sizeof r->why, "%s", aeroel_strerror(s));
-        else if (ins.type == AEROEL_STABLE) strcpy(r->why, "no instability in range");
-        else { r->ok = 1; r->mach = ins.mach; r->fhz = ins.frequency / (2 * CLI_PI); strcpy(r->code, ins.code); }
+        else if (ins.type == AEROEL_STABLE) snprintf(r->why, sizeof r->why, "%s", "no instability in range");
+        else { r->ok = 1; r->mach = ins.mach; r->fhz = ins.frequency / (2 * CLI_PI); snprintf(r->code, sizeof r->code, "%s", ins.code); }
         aeroel_aeroelastic_free(&ae);
         cli_model_free(&m);
         return;
@@ -151,7 +151,7 @@ static void analyse(const char *path, int model, int swap, double Mexp, result *
         r->mach = Mexp;
         r->fhz = fhi / (2 * CLI_PI);
         if (s == AEROEL_OK && ins.type != AEROEL_STABLE) {
-            strcpy(r->code, ins.code);
+            snprintf(r->code, sizeof r->code, "%s", ins.code);
             if (fabs(ins.mach - Mexp) < 0.01) r->fhz = ins.frequency / (2 * CLI_PI);
             else snprintf(r->why, sizeof r->why, "first instability at M = %.3f", ins.mach);
             r->mach = ins.mach;

@@ -4,6 +4,8 @@
 #   TESTS=build/tests       the library test runner
 #   SWEEP=build/sweep-matrix  the no-spurious sweep matrix, reduced (optional)
 #   SVG=build/svg-check     the SVG writer on degenerate data (optional)
+#   THREADS=build/thread-check  concurrent analyses against serial (optional;
+#                           skipped when it could not be built)
 #   FUZZ=build/fuzz-replay  prefix of the fuzz targets' replay runners: every
 #                           input that ever crashed or hung (optional)
 #   AEROEL=build/aeroel     the command-line driver (tests/test_cli.sh)
@@ -27,6 +29,9 @@ suite() {   # name, command...
 suite "library" "$TESTS"
 [ -n "$SWEEP" ] && suite "sweep matrix" "$SWEEP"
 [ -n "$SVG" ] && suite "SVG writer" "$SVG"
+if [ -n "$THREADS" ]; then
+    if [ -x "$THREADS" ]; then suite "threads" "$THREADS"; else echo "threads: not built (no pthreads), skipped"; fi
+fi
 if [ -n "$FUZZ" ]; then
     for t in linalg api wing analysis; do
         case $t in wing|analysis) seeds="tests/fuzz/regress/wing examples/wings" ;;

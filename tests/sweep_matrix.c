@@ -125,6 +125,7 @@ int main(int argc, char **argv)
                 double sw = full ? -45.0 + 5.0 * is : sw_reduced[is];
                 aeroel_instability rp, r12, r16;
                 int have_pk = 0, s;
+                memset(&rp, 0, sizeof rp); memset(&r12, 0, sizeof r12); memset(&r16, 0, sizeof r16);
                 /* 1. vanishing density */
                 for (in = 0; in < nn; in++) {
                     int n = full ? nfull[in] : 8;
