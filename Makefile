@@ -112,7 +112,11 @@ sanitize: | $(B)
 	    -fno-sanitize-recover=all -I. examples/aeroel.c -o $(B)/aeroel-san $(LDLIBS)
 	$(CC) -std=c99 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined \
 	    -fno-sanitize-recover=all tests/sweep_matrix.c -o $(B)/sweep-matrix-san $(LDLIBS)
-	TESTS=$(B)/tests-san SWEEP=$(B)/sweep-matrix-san AEROEL=$(B)/aeroel-san sh tests/run_all.sh
+	for t in $(FUZZ_TARGETS); do \
+	    $(CC) -std=c99 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all \
+	        tests/fuzz/fuzz_$$t.c tests/fuzz/standalone.c -o $(B)/fuzz-san-$$t $(LDLIBS) || exit 1; done
+	TESTS=$(B)/tests-san SWEEP=$(B)/sweep-matrix-san FUZZ=$(B)/fuzz-san AEROEL=$(B)/aeroel-san \
+	    sh tests/run_all.sh
 
 valgrind: $(B)/tests
 	valgrind --error-exitcode=1 --leak-check=full -q ./$(B)/tests

@@ -133,7 +133,10 @@
  *                       say when unstable from the start and carry a
  *                       convergence guard (branch, resolved);
  *                       aeroel_critical_mode; V-g by continuation from
- *                       M = 0.01 and the divergence root (aeroel_vg_static)
+ *                       M = 0.01 and the divergence root (aeroel_vg_static);
+ *                       hardening: plausible ranges, no Inf/NaN with OK,
+ *                       eigensolvers safe at the ends of the exponent range
+ *                       (trace test, eigenvector refinement), iteration caps
  *
  * The licence (MIT) is at the end of this file.
  */
