@@ -2825,26 +2825,31 @@ static void aeroel__chol_solve(int nd, const double *L, double *R, int nc, int l
     }
 }
 
-/* C -= the generalised tip load of aeroel__loads.tip: C_ij -= N_t,i(L) tip[t][c] N_c,j(L) */
-static void aeroel__tip_damping(const aeroel_structure *st, const aeroel__loads *ld, double *C)
+/* The Galerkin functions at the tip: Nt[0] the v0 part, Nt[1] the phi part
+ * of every degree of freedom (zero elsewhere). */
+static void aeroel__tip_basis(const aeroel_structure *st, double Nt[2][3 * AEROEL_MAX_FUNCS])
 {
-    double fv[AEROEL_MAX_FUNCS], fp[AEROEL_MAX_FUNCS], *tv;
-    double Nt[2][3 * AEROEL_MAX_FUNCS];
-    int nd = st->ndof, n = st->nfun, i, j, t, c, k;
-    memset(Nt, 0, sizeof Nt);
+    double fv[AEROEL_MAX_FUNCS] = {0}, fp[AEROEL_MAX_FUNCS] = {0};
+    int n = st->nfun, k;
+    memset(Nt, 0, sizeof(double) * 2 * 3 * AEROEL_MAX_FUNCS);
     aeroel_basis_eval(st->basis_v, n, st->length, st->length, fv, NULL, NULL);
     aeroel_basis_eval(st->basis_phi, n, st->length, st->length, fp, NULL, NULL);
     for (k = 0; k < n; k++) { Nt[0][st->off_v + k] = fv[k]; Nt[1][st->off_phi + k] = fp[k]; }
+}
+
+/* C -= the generalised tip load of aeroel__loads.tip: C_ij -= N_t,i(L) tip[t][c] N_c,j(L) */
+static void aeroel__tip_damping(const aeroel_structure *st, const aeroel__loads *ld, double *C)
+{
+    double Nt[2][3 * AEROEL_MAX_FUNCS];
+    int nd = st->ndof, i, j, t, c;
+    aeroel__tip_basis(st, Nt);
     for (t = 0; t < 2; t++)
-        for (c = 0; c < 2; c++) {
-            double g = ld->tip[t][c];
-            tv = Nt[c];
+        for (c = 0; c < 2; c++)
             for (i = 0; i < nd; i++) {
-                double gi = g * Nt[t][i];
+                double gi = ld->tip[t][c] * Nt[t][i];
                 if (gi != 0.0)
-                    for (j = 0; j < nd; j++) C[(size_t)i * nd + j] -= gi * tv[j];
+                    for (j = 0; j < nd; j++) C[(size_t)i * nd + j] -= gi * Nt[c][j];
             }
-        }
 }
 
 /* Eq. 59-62: (M_s - F_m) q_tt + (-F_d) q_t + (K_s - F_k) q = E W, with
@@ -4634,7 +4639,7 @@ static int aeroel__vg_step(aeroel_aeroelastic *ae, aeroel_flow *f, double mach, 
             double wk = w->md.omega[k], pr = first ? 0.0 : w->pvr[k], pi = first ? wk : w->pvi[k];
             double reach = 4.0 * (hypot(pr, pi) + wk), lr = w->wr[c], li = w->wi[c];
             double *m = w->mac + (size_t)k * ns + j;
-            *m = -1.0;
+            *m = -1e300;                        /* out of reach */
             if (!(hypot(lr, li) <= reach) || (!first && !(pr == pr))) continue;
             if (first && !(hypot(lr, li - wk) <= 0.3 * wk + 1e-12)) continue;
             aeroel__column(ns, w->V, ns, w->wi, c, w->br, w->bi);
@@ -4644,12 +4649,18 @@ static int aeroel__vg_step(aeroel_aeroelastic *ae, aeroel_flow *f, double mach, 
                 for (i = 0; i < nd; i++) phi[i] = w->md.shapes[(size_t)i * nd + k];
                 *m = aeroel__mac(nd, ae->st->M, phi, w->zero, w->br, w->bi);
             } else {
-                *m = aeroel__mac(ns, NULL, w->tr + (size_t)k * ns, w->ti + (size_t)k * ns, w->br, w->bi);
+                /* the state-vector correlation, less a quarter of the step
+                   in lambda relative to the branch's scale: where two roots
+                   look alike (a heavily damped pair splitting on the real
+                   axis) the nearer one continues the branch, whatever the
+                   round-off in their vectors */
+                *m = aeroel__mac(ns, NULL, w->tr + (size_t)k * ns, w->ti + (size_t)k * ns, w->br, w->bi) -
+                     0.25 * hypot(lr - pr, li - pi) / (hypot(pr, pi) + wk);
             }
         }
     for (k = 0; k < nmodes; k++) w->assigned[k] = -1;
     while (done < nmodes) {
-        double best = -1.0;
+        double best = -1e299;
         int bk = -1, bj = -1;
         for (k = 0; k < nmodes; k++) {
             if (w->assigned[k] >= 0) continue;
@@ -4999,15 +5010,20 @@ static int aeroel__pk_aero(const aeroel_aeroelastic *ae, const aeroel_flow *f, d
             }
         }
     if (wg->model == AEROEL_AERO_INCOMPRESSIBLE && tl < 0.0) {
-        /* the apparent-mass load at a forward-swept tip (aeroel__load_coeffs) */
+        /* the apparent-mass load at a forward-swept tip (aeroel__load_coeffs),
+           i w times the tip velocity */
         aeroel__loads ld;
-        double *C = (double *)AEROEL_MALLOC(sizeof(double) * nn);
-        if (!C) return AEROEL_ERR_NOMEM;
-        if ((st = aeroel__load_coeffs(wg, ae->st->length, f, &ld)) != AEROEL_OK) { AEROEL_FREE(C); return st; }
-        memset(C, 0, sizeof(double) * nn);
-        aeroel__tip_damping(ae->st, &ld, C);
-        for (x = 0; x < nn; x++) Qa[x].im -= w * C[x];
-        AEROEL_FREE(C);
+        double Nt[2][3 * AEROEL_MAX_FUNCS];
+        int c;
+        if ((st = aeroel__load_coeffs(wg, ae->st->length, f, &ld)) != AEROEL_OK) return st;
+        aeroel__tip_basis(ae->st, Nt);
+        for (t = 0; t < 2; t++)
+            for (c = 0; c < 2; c++)
+                for (i = 0; i < nd; i++) {
+                    double gi = w * ld.tip[t][c] * Nt[t][i];
+                    if (gi != 0.0)
+                        for (j = 0; j < nd; j++) Qa[(size_t)i * nd + j].im += gi * Nt[c][j];
+                }
     }
     for (i = 0; i < (int)nn; i++)
         if (!aeroel__finite(Qa[i].re) || !aeroel__finite(Qa[i].im)) return AEROEL_ERR_NONFINITE;
