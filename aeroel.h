@@ -674,7 +674,9 @@ AEROEL_DEF int aeroel_critical_mode(aeroel_aeroelastic *ae, double density, doub
  * (M = 0.01, where each takes the eigenvalue within 30 % of its frequency
  * whose displacements match it best) and are followed by continuation to
  * the first requested Mach number and along the path: the correlation of
- * the whole state vector with the previous point, not sorted frequencies.
+ * the whole state vector with the previous point, not sorted frequencies
+ * (less a quarter of the step in lambda relative to the branch's scale, so
+ * that of two look-alike roots the nearer continues the branch).
  * Hidden points keep every step at most 0.025 before the first requested
  * Mach number and 0.05 after it, so the result does not depend on where the
  * path starts. A branch that finds no eigenvalue within reach (four times

@@ -678,7 +678,7 @@ CLI_FN void cli_svg_panel(FILE *f, double px, double py, double pw, double ph, c
             px + 18, 0.5 * (T + B), px + 18, 0.5 * (T + B));
     cli_xml_text(f, ylabel);
     fputs("</text>\n", f);
-    {   /* the legend goes in the corner that covers the fewest data points */
+    {   /* the legend goes where it covers the fewest data points */
         size_t wmax = 0;
         double best = INFINITY;
         int c;
@@ -686,8 +686,9 @@ CLI_FN void cli_svg_panel(FILE *f, double px, double py, double pw, double ph, c
             if (s[i].name && strlen(s[i].name) > wmax) wmax = strlen(s[i].name);
         lw = 40.0 + 7.2 * (double)wmax;
         lh = 17.0 * ns + 4.0;
-        for (c = 0; c < 4; c++) {
-            double bx = c & 1 ? L + 10.0 : R - lw - 10.0, by = c & 2 ? B - lh - 4.0 : T + 2.0, n = 0.0;
+        for (c = 0; c < 6; c++) {   /* top, bottom, middle; right, left */
+            double bx = c & 1 ? L + 10.0 : R - lw - 10.0, n = 0.0;
+            double by = c < 2 ? T + 2.0 : c < 4 ? B - lh - 4.0 : 0.5 * (T + B - lh);
             for (i = 0; i < ns; i++)
                 for (j = 0; j < s[i].n; j++) {
                     double xv = s[i].x[j], yv = s[i].y[(size_t)j * (s[i].stride ? s[i].stride : 1)], X, Y;
