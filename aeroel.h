@@ -61,7 +61,13 @@
  *     }
  *
  * Every function that can fail returns an int status: AEROEL_OK (0) or a
- * negative aeroel_status; aeroel_strerror() gives a readable sentence.
+ * negative aeroel_status; aeroel_strerror() gives a readable sentence, and
+ * st.error / ae.error (or aeroel_check_beam(&p, &err) and the other
+ * aeroel_check_* for an input struct) say which input and why:
+ *     if (aeroel_stability(&ae, rho, a, &o, &r) != AEROEL_OK)
+ *         fprintf(stderr, "%s\n", ae.error.message);
+ *                            e.g. "o.step = 1e-300: more than 1e6 coarse
+ *                            steps from o.mach_from to o.mach_to"
  *
  * ============================================================================
  *  OPTIONS (define before the #include that has AEROEL_IMPLEMENTATION)
@@ -182,6 +188,25 @@ typedef enum aeroel_status {
 /* A sentence describing a status code (never NULL). */
 AEROEL_DEF const char *aeroel_strerror(int status);
 
+/* Which input a call refused, and why, for a program to report. The status
+ * says what kind of failure; this says where:
+ *   - aeroel_structure and aeroel_aeroelastic carry one (st.error, ae.error),
+ *     set by every call that takes the object (cleared on success);
+ *   - aeroel_check_*() below run exactly the checks of the functions that
+ *     take that struct and return the same status with the reason filled;
+ *   - a function of a few scalar arguments says in its comment which status
+ *     each argument gives.
+ * input names the argument as the header declares it, with the field and
+ * index: "length", "wing.sweep_deg", "flow.mach", "o.step",
+ * "box.plies[1][0].mat.E1"; "" when the failure is not one input (out of
+ * memory, an iteration that did not converge). */
+typedef struct aeroel_error {
+    int status;             /* AEROEL_OK, or the status of the failed call */
+    char input[64];         /* the failing input ("" if none) */
+    double value;           /* its value (NaN for a pointer or a count) */
+    char message[256];      /* one sentence: the input, its value, the rule */
+} aeroel_error;
+
 /* Plausible ranges, stated once. Lengths (wing length, semichord, box width
  * and depth) outside [AEROEL_LENGTH_MIN, AEROEL_LENGTH_MAX] m and sweep
  * angles beyond AEROEL_SWEEP_MAX deg are refused with AEROEL_ERR_RANGE; so
@@ -237,6 +262,14 @@ typedef struct aeroel_laminate {
 AEROEL_DEF int aeroel_laminate_build(int nplies, const aeroel_ply *plies,
                                      aeroel_laminate *lam);
 
+/* The checks of a material (moduli and density > 0, finite; a positive
+ * definite ply: nu12^2 E2 / E1 < 1) and of a stack of plies (1..
+ * AEROEL_MAX_PLIES plies, thickness > 0, finite angles): the statuses of
+ * aeroel_ply_stiffness and aeroel_laminate_build, with the reason in *err
+ * (err may be NULL). Inputs are named "mat.E1", "plies[2].thickness". */
+AEROEL_DEF int aeroel_check_material(const aeroel_material *mat, aeroel_error *err);
+AEROEL_DEF int aeroel_check_plies(int nplies, const aeroel_ply *plies, aeroel_error *err);
+
 /* Hoop reduction (Appendix of [P]): the hoop resultants are taken as zero.
  *   AEROEL_HOOP_PAPER: N_ss = 0 with the hoop curvature kappa_ss = 0; only
  *       A11 in the denominators, as printed in [P]'s Appendix (default).
@@ -268,7 +301,11 @@ typedef struct aeroel_box {
 /* Fill a box: mid-line width 2w and depth 2d, plies of one material and equal
  * thickness (total wall thickness h), angles listed outside in for the top
  * flange and the front web, the other two walls set by the lay-up rule
- * (CAS or CUS, see CONVENTIONS). */
+ * (CAS or CUS, see CONVENTIONS). Statuses: NO_PLIES / SIZE for nplies,
+ * NONFINITE for a NaN or infinite width, depth, thickness or angle, VALUE
+ * for width, depth or thickness <= 0 or an unknown layup, RANGE for a width
+ * or depth outside the plausible lengths; the material's own statuses
+ * (aeroel_check_material names the field). */
 AEROEL_DEF int aeroel_box_layup(aeroel_box *box, double width, double depth,
                                 double thickness, int layup,
                                 const aeroel_material *mat, int nplies,
@@ -315,6 +352,11 @@ typedef struct aeroel_section {
 AEROEL_DEF int aeroel_box_section(const aeroel_box *box,
                                   const aeroel_section_options *opt,
                                   aeroel_section *sec);
+/* aeroel_box_section's status for the same box, with the failing input in
+ * *err: "box.width", "box.nplies[2]", "box.plies[1][0].mat.E2", or "box"
+ * for a section whose numbers overflow. */
+AEROEL_DEF int aeroel_check_box(const aeroel_box *box, const aeroel_section_options *opt,
+                                aeroel_error *err);
 
 /* Equivalent beam: properties of a wing given by its section constants.
  * Zero-initialise, fill EI, GJ, mass, I_alpha (required, > 0) and whatever
@@ -332,8 +374,12 @@ typedef struct aeroel_beam_props {
     double I_warp;      /* warping inertia, kg m^3 */
 } aeroel_beam_props;
 
-AEROEL_DEF int aeroel_beam_section(const aeroel_beam_props *p,
+AEROEL_DEF int aeroel_beam_section(const aeroel_beam_props *beam,
                                    aeroel_section *sec);
+/* aeroel_beam_section's status for the same properties, with the reason:
+ * "beam.GJ = -3: must be positive", "beam.I_alpha = ...: must exceed
+ * mass (x_alpha semichord)^2 = ..." (err may be NULL). */
+AEROEL_DEF int aeroel_check_beam(const aeroel_beam_props *beam, aeroel_error *err);
 
 /* ==========================================================================
  *  3. GALERKIN BASIS AND STRUCTURAL MATRICES  ([P] Eq. 53-59)
@@ -344,7 +390,8 @@ AEROEL_DEF int aeroel_beam_section(const aeroel_beam_props *p,
  * P_n the Legendre polynomials, k = 1..n. Their derivatives of the order the
  * energy penalises are orthogonal polynomials, so the matrices stay well
  * conditioned for many functions. Writes f, f' and f'' with respect to z
- * (any of the three may be NULL) at z in [0, L]. */
+ * (any of the three may be NULL) at z in [0, L]. Statuses: SIZE for n, VALUE
+ * for kind, a length <= 0 or z outside [0, L], NONFINITE for either. */
 enum { AEROEL_BASIS_C0 = 0, AEROEL_BASIS_C1 = 1 };
 AEROEL_DEF int aeroel_basis_eval(int kind, int n, double length, double z,
                                  double *f, double *df, double *ddf);
@@ -362,6 +409,7 @@ typedef struct aeroel_structure {
     int basis_v, basis_tx, basis_phi;
     double *M, *K;          /* ndof x ndof, row-major, symmetric definite */
     double *Kpart;          /* 3 x ndof x ndof: bending, torsion, shear parts of K */
+    aeroel_error error;     /* why aeroel_structure_init failed (status 0 if not) */
 } aeroel_structure;
 
 /* Assemble M_s and K_s with n functions per field (1 <= n <= AEROEL_MAX_FUNCS)
@@ -370,6 +418,11 @@ AEROEL_DEF int aeroel_structure_init(aeroel_structure *st,
                                      const aeroel_section *sec, double length,
                                      int n);
 AEROEL_DEF void aeroel_structure_free(aeroel_structure *st);
+/* The checks aeroel_structure_init makes of a section (finite; a33, a77,
+ * mass, I_alpha > 0; a55, I_rot > 0 unless shear-rigid; definite energies:
+ * a37^2 < a33 a77, a56^2 < a55 a66, S_alpha^2 < mass I_alpha), naming
+ * "sec.a77" and so on. */
+AEROEL_DEF int aeroel_check_section(const aeroel_section *sec, aeroel_error *err);
 
 /* Fields at station z for coordinates q: out[0..6] = v0, v0', theta_x, phi,
  * phi', phi'', v0''. For a shear-rigid section theta_x = -v0'. */
@@ -489,15 +542,29 @@ typedef struct aeroel_flow {
 /* Lift-curve slope per radian used by the model at freestream Mach number
  * mach (ignored, taken as 0, for the incompressible model): Diederich's
  * formula (Eq. 15) with the aspect ratio L / (2 b) (Eq. 16) and the
- * effective sweep tan(L_e) = tan(L) / beta, or the 2-D value. */
+ * effective sweep tan(L_e) = tan(L) / beta, or the 2-D value. Statuses: the
+ * wing's (aeroel_check_wing names the field), NONFINITE for length or mach,
+ * VALUE for length <= 0, RANGE for mach outside [0, 1). */
 AEROEL_DEF int aeroel_lift_slope(const aeroel_wing *wing, double length, double mach,
                                  double *cla);
+
+/* The checks of a wing (finite; semichord in [AEROEL_LENGTH_MIN,
+ * AEROEL_LENGTH_MAX]; -1 < a < 1; |sweep_deg| <= AEROEL_SWEEP_MAX; known
+ * model and options; 0 <= lag_functions <= AEROEL_MAX_FUNCS + 2) and of a
+ * flow for that wing's model (density, speed of sound > 0; Mach number > 0,
+ * and < 1 for the compressible model), with the reason (err may be NULL). */
+AEROEL_DEF int aeroel_check_wing(const aeroel_wing *wing, aeroel_error *err);
+AEROEL_DEF int aeroel_check_flow(const aeroel_wing *wing, const aeroel_flow *flow,
+                                 aeroel_error *err);
 
 /* Loads per unit span of a rigid strip of the finite-state model under unit
  * harmonic plunge v0 = e^{i w t} and pitch phi = e^{i w t} (about the
  * reference axis) at reduced frequency k = w b / U_n: out = Re, Im of
  * (lift | plunge, torque | plunge, lift | pitch, torque | pitch), lift up
- * (N/m), torque nose up (N m/m). For comparison with Theodorsen's theory. */
+ * (N/m), torque nose up (N m/m). For comparison with Theodorsen's theory.
+ * Statuses: the wing's and the flow's (aeroel_check_wing / _flow name the
+ * field), NONFINITE for k or length, VALUE for k <= 0 or length <= 0, RANGE
+ * for loads that overflow. */
 AEROEL_DEF int aeroel_strip_response(const aeroel_wing *wing, double length,
                                      const aeroel_flow *flow, double k, double out[8]);
 
@@ -514,7 +581,10 @@ AEROEL_DEF int aeroel_strip_response(const aeroel_wing *wing, double length,
  * C_L = L / (q 2b), lift up; C_M = M / (q 4b^2), nose up about the axis.
  * nterms: pressure modes, 0 for automatic (12 + 1.2 k / (1 - M), at most
  * AEROEL_POSSIO_MAX_TERMS; AEROEL_ERR_RANGE if more would be needed).
- * |a| <= 100. */
+ * |a| <= 100. Statuses: NONFINITE for a NaN or infinite argument; RANGE for
+ * mach outside [0, 1), k < 0, |a| > 100, a k / (1 - M) that needs more than
+ * AEROEL_POSSIO_MAX_TERMS modes, or loads that overflow; SIZE for nterms
+ * 1 or outside 0 .. AEROEL_POSSIO_MAX_TERMS. */
 #define AEROEL_POSSIO_MAX_TERMS 160
 /* Bessel functions of the first and second kind, orders 0 and 1, at x > 0:
  * out = J0, J1, Y0, Y1 (about 1e-15 absolute). */
@@ -551,13 +621,15 @@ typedef struct aeroel_aeroelastic {
     aeroel_wing wing;
     int ndof, nleg, ninput, nlag, nstate;
     double *mem;                /* precomputed span integrals and scratch */
+    aeroel_error error;         /* why the last call that took this object
+                                   failed (status 0 if it did not) */
 } aeroel_aeroelastic;
 
 /* AEROEL_ERR_SIZE for a structure of one function per field (too coarse for
  * the aeroelastic problem: at least 2) unless the model is AEROEL_AERO_NONE. */
 AEROEL_DEF int aeroel_aeroelastic_init(aeroel_aeroelastic *ae, const aeroel_structure *st,
                                        const aeroel_wing *wing);
-AEROEL_DEF void aeroel_aeroelastic_free(aeroel_aeroelastic *ae);
+AEROEL_DEF void aeroel_aeroelastic_free(aeroel_aeroelastic *ae);  /* keeps ae->error */
 
 /* A (nstate x nstate, row-major, leading dimension lda) at the given flow.
  * Uses the object's scratch: one object per thread. */
@@ -849,6 +921,7 @@ AEROEL_DEF int aeroel_response(aeroel_aeroelastic *ae, const aeroel_flow *flow,
 
 #include <math.h>
 #include <stddef.h>
+#include <stdio.h>      /* snprintf, for aeroel_error's message only */
 #include <string.h>
 
 #if !defined(AEROEL_MALLOC) || !defined(AEROEL_FREE)
@@ -888,21 +961,170 @@ AEROEL_DEF const char *aeroel_strerror(int status)
 
 static int aeroel__finite(double x) { return x == x && x - x == 0.0; }
 
+/* -------------------------------------------------------------------------- */
+/*  why a call failed (aeroel_error)                                           */
+/* -------------------------------------------------------------------------- */
+/* Record a refusal in *err (may be NULL): the input named prefix.field
+ * (either part may be NULL), its value when has_value, and the rule it
+ * breaks. Returns status, so that a check reads "return aeroel__fail(...)". */
+/* dst (cap bytes, terminated) += src, truncated to fit */
+static void aeroel__cat(char *dst, size_t cap, const char *src)
+{
+    size_t n = strlen(dst);
+    while (src && *src && n + 1 < cap) dst[n++] = *src++;
+    dst[n] = '\0';
+}
+static void aeroel__cat_num(char *dst, size_t cap, double v)
+{
+    char b[32];
+    snprintf(b, sizeof b, "%.6g", v);
+    aeroel__cat(dst, cap, b);
+}
+/* "<pre>[<k>]" */
+static void aeroel__name_at(char *dst, size_t cap, const char *pre, int k)
+{
+    dst[0] = '\0';
+    aeroel__cat(dst, cap, pre);
+    aeroel__cat(dst, cap, "[");
+    aeroel__cat_num(dst, cap, k);
+    aeroel__cat(dst, cap, "]");
+}
+
+static int aeroel__fail(aeroel_error *err, int status, const char *prefix, const char *field,
+                        int has_value, double value, const char *rule)
+{
+    if (!err) return status;
+    err->status = status;
+    err->input[0] = err->message[0] = '\0';
+    aeroel__cat(err->input, sizeof err->input, prefix);
+    if (prefix && *prefix && field && *field) aeroel__cat(err->input, sizeof err->input, ".");
+    aeroel__cat(err->input, sizeof err->input, field);
+    err->value = has_value ? value : NAN;
+    aeroel__cat(err->message, sizeof err->message, err->input);
+    if (has_value) {
+        aeroel__cat(err->message, sizeof err->message, " = ");
+        aeroel__cat_num(err->message, sizeof err->message, value);
+    }
+    if (err->input[0]) aeroel__cat(err->message, sizeof err->message, ": ");
+    aeroel__cat(err->message, sizeof err->message, rule);
+    return status;
+}
+
+static void aeroel__err_clear(aeroel_error *err)
+{
+    if (!err) return;
+    memset(err, 0, sizeof *err);
+    err->value = NAN;
+}
+
+/* After a public call: cleared on success; on a failure that no check
+ * described (out of memory, no convergence), the status's own sentence. */
+static int aeroel__err_finish(aeroel_error *err, int status, const char *function)
+{
+    if (!err) return status;
+    if (status == AEROEL_OK) { aeroel__err_clear(err); return status; }
+    if (err->status == AEROEL_OK) {
+        char rule[256] = "";
+        aeroel__cat(rule, sizeof rule, function);
+        aeroel__cat(rule, sizeof rule, ": ");
+        aeroel__cat(rule, sizeof rule, aeroel_strerror(status));
+        aeroel__fail(err, status, NULL, NULL, 0, 0.0, rule);
+    }
+    err->status = status;
+    return status;
+}
+
+static int aeroel__need_ptr(aeroel_error *e, const void *ptr, const char *name)
+{
+    return ptr ? AEROEL_OK : aeroel__fail(e, AEROEL_ERR_NULL, NULL, name, 0, 0.0, "is NULL");
+}
+static int aeroel__need_finite(aeroel_error *e, const char *pre, const char *f, double v)
+{
+    return aeroel__finite(v) ? AEROEL_OK
+                             : aeroel__fail(e, AEROEL_ERR_NONFINITE, pre, f, 1, v, "must be finite");
+}
+static int aeroel__need_positive(aeroel_error *e, const char *pre, const char *f, double v)
+{
+    return v > 0.0 ? AEROEL_OK : aeroel__fail(e, AEROEL_ERR_VALUE, pre, f, 1, v, "must be positive");
+}
+static int aeroel__need_nonneg(aeroel_error *e, const char *pre, const char *f, double v)
+{
+    return v >= 0.0 ? AEROEL_OK
+                    : aeroel__fail(e, AEROEL_ERR_VALUE, pre, f, 1, v, "must not be negative");
+}
+/* a length within [AEROEL_LENGTH_MIN, AEROEL_LENGTH_MAX] (positive first) */
+static int aeroel__need_length(aeroel_error *e, const char *pre, const char *f, double v)
+{
+    if (!(v > 0.0)) return aeroel__fail(e, AEROEL_ERR_VALUE, pre, f, 1, v, "must be positive");
+    if (v < AEROEL_LENGTH_MIN || v > AEROEL_LENGTH_MAX) {
+        char rule[128];
+        snprintf(rule, sizeof rule, "outside the plausible lengths [%g, %g] m (AEROEL_LENGTH_MIN/MAX)",
+                 AEROEL_LENGTH_MIN, AEROEL_LENGTH_MAX);
+        return aeroel__fail(e, AEROEL_ERR_RANGE, pre, f, 1, v, rule);
+    }
+    return AEROEL_OK;
+}
+#define AEROEL__TRY(expr) do { int s__ = (expr); if (s__ != AEROEL_OK) return s__; } while (0)
+
 /* ========================================================================== */
 /*  1. MATERIAL AND LAMINATE                                                    */
 /* ========================================================================== */
-static int aeroel__check_material(const aeroel_material *m)
+static int aeroel__check_material(const aeroel_material *m, const char *pre, aeroel_error *e)
 {
-    if (!aeroel__finite(m->E1) || !aeroel__finite(m->E2) || !aeroel__finite(m->G12) ||
-        !aeroel__finite(m->G13) || !aeroel__finite(m->G23) || !aeroel__finite(m->nu12) ||
-        !aeroel__finite(m->density))
-        return AEROEL_ERR_NONFINITE;
-    if (m->E1 <= 0.0 || m->E2 <= 0.0 || m->G12 <= 0.0 || m->G13 <= 0.0 || m->G23 <= 0.0 ||
-        m->density <= 0.0)
-        return AEROEL_ERR_VALUE;
+    static const char name[7][8] = {"E1", "E2", "G12", "G13", "G23", "nu12", "density"};
+    const double v[7] = {m->E1, m->E2, m->G12, m->G13, m->G23, m->nu12, m->density};
+    int i;
+    for (i = 0; i < 7; i++) AEROEL__TRY(aeroel__need_finite(e, pre, name[i], v[i]));
+    for (i = 0; i < 7; i++)
+        if (i != 5) AEROEL__TRY(aeroel__need_positive(e, pre, name[i], v[i]));
     /* plane-stress compliance positive definite: 1 - nu12 nu21 > 0 */
-    if (m->nu12 * m->nu12 * m->E2 / m->E1 >= 1.0) return AEROEL_ERR_PLY;
+    if (m->nu12 * m->nu12 * m->E2 / m->E1 >= 1.0)
+        return aeroel__fail(e, AEROEL_ERR_PLY, pre, "nu12", 1, m->nu12,
+                            "the ply is not positive definite (nu12^2 E2 / E1 must be < 1)");
     return AEROEL_OK;
+}
+
+static int aeroel__check_ply(const aeroel_ply *ply, const char *pre, aeroel_error *e)
+{
+    char mat[64] = "";
+    aeroel__cat(mat, sizeof mat, pre);
+    aeroel__cat(mat, sizeof mat, ".mat");
+    AEROEL__TRY(aeroel__check_material(&ply->mat, mat, e));
+    AEROEL__TRY(aeroel__need_finite(e, pre, "angle_deg", ply->angle_deg));
+    AEROEL__TRY(aeroel__need_finite(e, pre, "thickness", ply->thickness));
+    return aeroel__need_positive(e, pre, "thickness", ply->thickness);
+}
+
+/* nplies plies named "<pre>[k]", their count "<count>" */
+static int aeroel__check_plies(int nplies, const aeroel_ply *plies, const char *pre,
+                               const char *count, aeroel_error *e)
+{
+    char name[64];
+    int k;
+    if (nplies < 1)
+        return aeroel__fail(e, AEROEL_ERR_NO_PLIES, NULL, count, 1, nplies, "a wall needs a ply");
+    if (nplies > AEROEL_MAX_PLIES)
+        return aeroel__fail(e, AEROEL_ERR_SIZE, NULL, count, 1, nplies,
+                            "more than AEROEL_MAX_PLIES plies");
+    if (!plies) return aeroel__fail(e, AEROEL_ERR_NULL, NULL, pre, 0, 0.0, "is NULL");
+    for (k = 0; k < nplies; k++) {
+        aeroel__name_at(name, sizeof name, pre, k);
+        AEROEL__TRY(aeroel__check_ply(&plies[k], name, e));
+    }
+    return AEROEL_OK;
+}
+
+AEROEL_DEF int aeroel_check_material(const aeroel_material *mat, aeroel_error *err)
+{
+    aeroel__err_clear(err);
+    AEROEL__TRY(aeroel__need_ptr(err, mat, "mat"));
+    return aeroel__check_material(mat, "mat", err);
+}
+
+AEROEL_DEF int aeroel_check_plies(int nplies, const aeroel_ply *plies, aeroel_error *err)
+{
+    aeroel__err_clear(err);
+    return aeroel__check_plies(nplies, plies, "plies", "nplies", err);
 }
 
 /* Reduced stiffness of the ply in its material axes, then rotated to the
@@ -913,9 +1135,7 @@ AEROEL_DEF int aeroel_ply_stiffness(const aeroel_ply *ply, double Qbar[3][3], do
     double nu21, den, Q11, Q22, Q12, Q66, th, c, s, c2, s2, c4, s4, sc2;
     int st;
     if (!ply) return AEROEL_ERR_NULL;
-    if ((st = aeroel__check_material(&ply->mat)) != AEROEL_OK) return st;
-    if (!aeroel__finite(ply->angle_deg) || !aeroel__finite(ply->thickness)) return AEROEL_ERR_NONFINITE;
-    if (ply->thickness <= 0.0) return AEROEL_ERR_VALUE;
+    if ((st = aeroel__check_ply(ply, "ply", NULL)) != AEROEL_OK) return st;
     nu21 = ply->mat.nu12 * ply->mat.E2 / ply->mat.E1;
     den = 1.0 - ply->mat.nu12 * nu21;
     Q11 = ply->mat.E1 / den;
@@ -949,13 +1169,8 @@ AEROEL_DEF int aeroel_laminate_build(int nplies, const aeroel_ply *plies, aeroel
     int k, i, j, st;
     if (!lam) return AEROEL_ERR_NULL;
     memset(lam, 0, sizeof *lam);
-    if (nplies < 1) return AEROEL_ERR_NO_PLIES;
-    if (nplies > AEROEL_MAX_PLIES) return AEROEL_ERR_SIZE;
-    if (!plies) return AEROEL_ERR_NULL;
-    for (k = 0; k < nplies; k++) {
-        if ((st = aeroel_ply_stiffness(&plies[k], NULL, NULL)) != AEROEL_OK) return st;
-        h += plies[k].thickness;
-    }
+    if ((st = aeroel__check_plies(nplies, plies, "plies", "nplies", NULL)) != AEROEL_OK) return st;
+    for (k = 0; k < nplies; k++) h += plies[k].thickness;
     ntop = 0.5 * h;                     /* ply 0 is outermost, n positive outwards */
     for (k = 0; k < nplies; k++) {
         double Q[3][3], S[2][2];
@@ -1054,7 +1269,7 @@ AEROEL_DEF int aeroel_box_layup(aeroel_box *box, double width, double depth, dou
         depth > AEROEL_LENGTH_MAX)
         return AEROEL_ERR_RANGE;
     if (layup != AEROEL_CAS && layup != AEROEL_CUS) return AEROEL_ERR_VALUE;
-    if ((st = aeroel__check_material(mat)) != AEROEL_OK) return st;
+    if ((st = aeroel__check_material(mat, "mat", NULL)) != AEROEL_OK) return st;
     box->width = width;
     box->depth = depth;
     for (w = 0; w < 4; w++) {
@@ -1097,8 +1312,8 @@ static void aeroel__box_pieces(double w, double d, double p[5][6])
  * degree <= 2 on each straight piece, so 3-point Gauss-Legendre per piece is
  * exact. F_w(s) = int_0^s (r_n - psi) ds from the middle of the top flange,
  * shifted to zero K11-weighted mean (no axial force from free warping). */
-AEROEL_DEF int aeroel_box_section(const aeroel_box *box, const aeroel_section_options *opt,
-                                  aeroel_section *sec)
+static int aeroel__box_section(const aeroel_box *box, const aeroel_section_options *opt,
+                               aeroel_section *sec, aeroel_error *e)
 {
     static const double gx[3] = {-0.77459666924148337704, 0.0, 0.77459666924148337704};
     static const double gw[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
@@ -1107,20 +1322,39 @@ AEROEL_DEF int aeroel_box_section(const aeroel_box *box, const aeroel_section_op
     double K[4][4][4], p[5][6], w, d, Ac, beta = 0.0, perim = 0.0, psi[4];
     double S[4][4], Sabs[4][4], a55sh = 0.0, Fs[5], Fmean_num = 0.0, Fmean_den = 0.0, Sx = 0.0;
     int i, j, k, q, st;
-    if (!box || !sec) return AEROEL_ERR_NULL;
+    char name[2][32];
+    AEROEL__TRY(aeroel__need_ptr(e, box, "box"));
+    AEROEL__TRY(aeroel__need_ptr(e, sec, "sec"));
     memset(sec, 0, sizeof *sec);
     memset(&o, 0, sizeof o);
     if (opt) o = *opt;
-    if (!aeroel__finite(box->width) || !aeroel__finite(box->depth)) return AEROEL_ERR_NONFINITE;
-    if (box->width <= 0.0 || box->depth <= 0.0) return AEROEL_ERR_VALUE;
+    AEROEL__TRY(aeroel__need_finite(e, "box", "width", box->width));
+    AEROEL__TRY(aeroel__need_finite(e, "box", "depth", box->depth));
+    AEROEL__TRY(aeroel__need_length(e, "box", "width", box->width));
+    AEROEL__TRY(aeroel__need_length(e, "box", "depth", box->depth));
+    if (o.hoop != AEROEL_HOOP_PAPER && o.hoop != AEROEL_HOOP_FULL)
+        return aeroel__fail(e, AEROEL_ERR_VALUE, "opt", "hoop", 1, o.hoop,
+                            "must be AEROEL_HOOP_PAPER or AEROEL_HOOP_FULL");
     w = 0.5 * box->width;
     d = 0.5 * box->depth;
     for (i = 0; i < 4; i++) {
+        aeroel__name_at(name[0], sizeof name[0], "box.plies", i);
+        aeroel__name_at(name[1], sizeof name[1], "box.nplies", i);
+        AEROEL__TRY(aeroel__check_plies(box->nplies[i], box->plies[i], name[0], name[1], e));
         if ((st = aeroel_laminate_build(box->nplies[i], box->plies[i], &lam[i])) != AEROEL_OK)
-            return st;
-        if ((st = aeroel_wall_stiffness(&lam[i], o.hoop, K[i])) != AEROEL_OK) return st;
+            return aeroel__fail(e, st, NULL, name[0], 0, 0.0, "the laminate cannot be built");
+        if ((st = aeroel_wall_stiffness(&lam[i], o.hoop, K[i])) != AEROEL_OK)
+            return aeroel__fail(e, st, NULL, name[0], 0, 0.0,
+                                st == AEROEL_ERR_NONFINITE
+                                    ? "the wall's stiffness overflows (moduli too large)"
+                                    : "the wall's reduced stiffness is not positive definite");
         /* a wall as thick as the box leaves no cell */
-        if (lam[i].thickness >= (i % 2 ? box->width : box->depth)) return AEROEL_ERR_GEOMETRY;
+        if (lam[i].thickness >= (i % 2 ? box->width : box->depth))
+            return aeroel__fail(e, AEROEL_ERR_GEOMETRY, NULL, name[0], 1, lam[i].thickness,
+                                i % 2 ? "a web as thick as the box's width (total ply thickness "
+                                        "shown) leaves no cell"
+                                      : "a flange as thick as the box's depth (total ply "
+                                        "thickness shown) leaves no cell");
     }
     aeroel__box_pieces(w, d, p);
     Ac = 4.0 * w * d;
@@ -1203,28 +1437,55 @@ AEROEL_DEF int aeroel_box_section(const aeroel_box *box, const aeroel_section_op
     sec->beta = beta;
     sec->psi = psi[0];
     (void)perim;
-    return aeroel__section_finite(sec);
+    if ((st = aeroel__section_finite(sec)) != AEROEL_OK)
+        return aeroel__fail(e, st, NULL, "box", 0, 0.0,
+                            "its section constants overflow (moduli or sizes too large)");
+    return AEROEL_OK;
 }
 
-AEROEL_DEF int aeroel_beam_section(const aeroel_beam_props *p, aeroel_section *sec)
+AEROEL_DEF int aeroel_box_section(const aeroel_box *box, const aeroel_section_options *opt,
+                                  aeroel_section *sec)
 {
-    double S;
-    if (!p || !sec) return AEROEL_ERR_NULL;
+    return aeroel__box_section(box, opt, sec, NULL);
+}
+
+AEROEL_DEF int aeroel_check_box(const aeroel_box *box, const aeroel_section_options *opt,
+                                aeroel_error *err)
+{
+    aeroel_section sec;
+    aeroel__err_clear(err);
+    return aeroel__box_section(box, opt, &sec, err);
+}
+
+static int aeroel__beam_section(const aeroel_beam_props *p, aeroel_section *sec, aeroel_error *e)
+{
+    static const char name[10][10] = {"EI", "GJ", "mass", "I_alpha", "x_alpha",
+                                         "semichord", "GA", "EGamma", "I_rot", "I_warp"};
+    double v[10], S;
+    char rule[128];
+    int i;
+    AEROEL__TRY(aeroel__need_ptr(e, p, "beam"));
+    AEROEL__TRY(aeroel__need_ptr(e, sec, "sec"));
     memset(sec, 0, sizeof *sec);
-    if (!aeroel__finite(p->EI) || !aeroel__finite(p->GJ) || !aeroel__finite(p->mass) ||
-        !aeroel__finite(p->I_alpha) || !aeroel__finite(p->x_alpha) ||
-        !aeroel__finite(p->semichord) || !aeroel__finite(p->GA) || !aeroel__finite(p->EGamma) ||
-        !aeroel__finite(p->I_rot) || !aeroel__finite(p->I_warp))
-        return AEROEL_ERR_NONFINITE;
-    if (p->EI <= 0.0 || p->GJ <= 0.0 || p->mass <= 0.0 || p->I_alpha <= 0.0 || p->GA < 0.0 ||
-        p->EGamma < 0.0 || p->I_rot < 0.0 || p->I_warp < 0.0 || p->semichord < 0.0)
-        return AEROEL_ERR_VALUE;
-    if (p->x_alpha != 0.0 && p->semichord <= 0.0) return AEROEL_ERR_VALUE;
+    v[0] = p->EI; v[1] = p->GJ; v[2] = p->mass; v[3] = p->I_alpha; v[4] = p->x_alpha;
+    v[5] = p->semichord; v[6] = p->GA; v[7] = p->EGamma; v[8] = p->I_rot; v[9] = p->I_warp;
+    for (i = 0; i < 10; i++) AEROEL__TRY(aeroel__need_finite(e, "beam", name[i], v[i]));
+    for (i = 0; i < 4; i++) AEROEL__TRY(aeroel__need_positive(e, "beam", name[i], v[i]));
+    for (i = 5; i < 10; i++) AEROEL__TRY(aeroel__need_nonneg(e, "beam", name[i], v[i]));
+    if (p->x_alpha != 0.0 && p->semichord <= 0.0)
+        return aeroel__fail(e, AEROEL_ERR_VALUE, "beam", "semichord", 1, p->semichord,
+                            "must be positive when x_alpha (in semichords) is not zero");
     /* a shear-deformable beam needs rotary inertia for a definite mass matrix */
-    if (p->GA > 0.0 && p->I_rot <= 0.0) return AEROEL_ERR_VALUE;
+    if (p->GA > 0.0 && p->I_rot <= 0.0)
+        return aeroel__fail(e, AEROEL_ERR_VALUE, "beam", "I_rot", 1, p->I_rot,
+                            "must be positive when GA > 0 (a shear-deformable beam)");
     S = p->mass * p->x_alpha * p->semichord;
     /* inertia about the reference axis must exceed the CG offset's share */
-    if (S * S >= p->mass * p->I_alpha) return AEROEL_ERR_VALUE;
+    if (S * S >= p->mass * p->I_alpha) {
+        snprintf(rule, sizeof rule, "must exceed mass (x_alpha semichord)^2 = %.6g",
+                 S * S / p->mass);
+        return aeroel__fail(e, AEROEL_ERR_VALUE, "beam", "I_alpha", 1, p->I_alpha, rule);
+    }
     sec->a33 = p->EI;
     sec->a77 = p->GJ;
     sec->a55 = p->GA;
@@ -1235,7 +1496,22 @@ AEROEL_DEF int aeroel_beam_section(const aeroel_beam_props *p, aeroel_section *s
     sec->I_warp = p->I_warp;
     sec->S_alpha = S;
     sec->shear_rigid = p->GA > 0.0 ? 0 : 1;
-    return aeroel__section_finite(sec);
+    if (aeroel__section_finite(sec) != AEROEL_OK)
+        return aeroel__fail(e, AEROEL_ERR_RANGE, NULL, "beam", 0, 0.0,
+                            "its section constants overflow");
+    return AEROEL_OK;
+}
+
+AEROEL_DEF int aeroel_beam_section(const aeroel_beam_props *beam, aeroel_section *sec)
+{
+    return aeroel__beam_section(beam, sec, NULL);
+}
+
+AEROEL_DEF int aeroel_check_beam(const aeroel_beam_props *beam, aeroel_error *err)
+{
+    aeroel_section sec;
+    aeroel__err_clear(err);
+    return aeroel__beam_section(beam, &sec, err);
 }
 
 /* ========================================================================== */
@@ -1310,24 +1586,50 @@ AEROEL_DEF int aeroel_basis_eval(int kind, int n, double length, double z, doubl
     return AEROEL_OK;
 }
 
-static int aeroel__check_section(const aeroel_section *s)
+static int aeroel__check_section(const aeroel_section *s, aeroel_error *e)
 {
+    static const char name[11][8] = {"a33", "a37", "a55", "a56", "a66", "a77",
+                                         "mass", "I_rot", "I_alpha", "I_warp", "S_alpha"};
     const double v[11] = {s->a33, s->a37, s->a55, s->a56, s->a66, s->a77,
                           s->mass, s->I_rot, s->I_alpha, s->I_warp, s->S_alpha};
     int i;
-    for (i = 0; i < 11; i++)
-        if (!aeroel__finite(v[i])) return AEROEL_ERR_NONFINITE;
-    if (s->a33 <= 0.0 || s->a77 <= 0.0 || s->mass <= 0.0 || s->I_alpha <= 0.0 ||
-        s->a66 < 0.0 || s->I_rot < 0.0 || s->I_warp < 0.0)
-        return AEROEL_ERR_VALUE;
-    if (!s->shear_rigid && (s->a55 <= 0.0 || s->I_rot <= 0.0)) return AEROEL_ERR_VALUE;
+    for (i = 0; i < 11; i++) AEROEL__TRY(aeroel__need_finite(e, "sec", name[i], v[i]));
+    AEROEL__TRY(aeroel__need_positive(e, "sec", "a33", s->a33));
+    AEROEL__TRY(aeroel__need_positive(e, "sec", "a77", s->a77));
+    AEROEL__TRY(aeroel__need_positive(e, "sec", "mass", s->mass));
+    AEROEL__TRY(aeroel__need_positive(e, "sec", "I_alpha", s->I_alpha));
+    AEROEL__TRY(aeroel__need_nonneg(e, "sec", "a66", s->a66));
+    AEROEL__TRY(aeroel__need_nonneg(e, "sec", "I_rot", s->I_rot));
+    AEROEL__TRY(aeroel__need_nonneg(e, "sec", "I_warp", s->I_warp));
+    if (!s->shear_rigid) {
+        if (!(s->a55 > 0.0))
+            return aeroel__fail(e, AEROEL_ERR_VALUE, "sec", "a55", 1, s->a55,
+                                "must be positive unless sec.shear_rigid");
+        if (!(s->I_rot > 0.0))
+            return aeroel__fail(e, AEROEL_ERR_VALUE, "sec", "I_rot", 1, s->I_rot,
+                                "must be positive unless sec.shear_rigid");
+    }
     /* the strain energy and kinetic energy densities must be definite */
-    if (s->a37 * s->a37 >= s->a33 * s->a77) return AEROEL_ERR_SINGULAR;
-    if (s->a66 == 0.0 && s->a56 != 0.0) return AEROEL_ERR_SINGULAR;
+    if (s->a37 * s->a37 >= s->a33 * s->a77)
+        return aeroel__fail(e, AEROEL_ERR_SINGULAR, "sec", "a37", 1, s->a37,
+                            "a37^2 must be < a33 a77 (definite strain energy)");
+    if (s->a66 == 0.0 && s->a56 != 0.0)
+        return aeroel__fail(e, AEROEL_ERR_SINGULAR, "sec", "a56", 1, s->a56,
+                            "must be zero when a66 = 0 (free warping)");
     if (!s->shear_rigid && s->a56 * s->a56 >= s->a66 * s->a55 && s->a56 != 0.0)
-        return AEROEL_ERR_SINGULAR;
-    if (s->S_alpha * s->S_alpha >= s->mass * s->I_alpha) return AEROEL_ERR_SINGULAR;
+        return aeroel__fail(e, AEROEL_ERR_SINGULAR, "sec", "a56", 1, s->a56,
+                            "a56^2 must be < a55 a66 (definite strain energy)");
+    if (s->S_alpha * s->S_alpha >= s->mass * s->I_alpha)
+        return aeroel__fail(e, AEROEL_ERR_SINGULAR, "sec", "S_alpha", 1, s->S_alpha,
+                            "S_alpha^2 must be < mass I_alpha (definite kinetic energy)");
     return AEROEL_OK;
+}
+
+AEROEL_DEF int aeroel_check_section(const aeroel_section *sec, aeroel_error *err)
+{
+    aeroel__err_clear(err);
+    AEROEL__TRY(aeroel__need_ptr(err, sec, "sec"));
+    return aeroel__check_section(sec, err);
 }
 
 /* For every degree of freedom, its share of the generalised strains
@@ -1376,22 +1678,23 @@ AEROEL_DEF void aeroel_structure_free(aeroel_structure *st)
     st->M = st->K = st->Kpart = NULL;
 }
 
-AEROEL_DEF int aeroel_structure_init(aeroel_structure *st, const aeroel_section *sec,
-                                     double length, int n)
+static int aeroel__structure_init(aeroel_structure *st, const aeroel_section *sec,
+                                  double length, int n)
 {
     const aeroel_section *s = sec;
     double *xg, *wg, *B, *N, *DB, *RN;
     double D[3][4][4], R[4][4];     /* energy densities: bending, torsion, shear parts */
     int nq, nd, q, i, j, a, b, p, st_;
     size_t nn;
-    if (!st) return AEROEL_ERR_NULL;
+    aeroel_error *e = &st->error;
     memset(st, 0, sizeof *st);
-    if (!sec) return AEROEL_ERR_NULL;
-    if (n < 1 || n > AEROEL_MAX_FUNCS) return AEROEL_ERR_SIZE;
-    if (!aeroel__finite(length)) return AEROEL_ERR_NONFINITE;
-    if (length <= 0.0) return AEROEL_ERR_VALUE;
-    if (length < AEROEL_LENGTH_MIN || length > AEROEL_LENGTH_MAX) return AEROEL_ERR_RANGE;
-    if ((st_ = aeroel__check_section(sec)) != AEROEL_OK) return st_;
+    AEROEL__TRY(aeroel__need_ptr(e, sec, "sec"));
+    if (n < 1 || n > AEROEL_MAX_FUNCS)
+        return aeroel__fail(e, AEROEL_ERR_SIZE, NULL, "n", 1, n,
+                            "functions per field must be 1 .. AEROEL_MAX_FUNCS (64)");
+    AEROEL__TRY(aeroel__need_finite(e, NULL, "length", length));
+    AEROEL__TRY(aeroel__need_length(e, NULL, "length", length));
+    if ((st_ = aeroel__check_section(sec, e)) != AEROEL_OK) return st_;
     st->sec = *sec;
     st->length = length;
     st->nfun = n;
@@ -1469,9 +1772,19 @@ AEROEL_DEF int aeroel_structure_init(aeroel_structure *st, const aeroel_section 
         if (!aeroel__finite(st->M[i]) || !aeroel__finite(st->K[i]) || !aeroel__finite(st->Kpart[i]) ||
             !aeroel__finite(st->Kpart[nn + i]) || !aeroel__finite(st->Kpart[2 * nn + i])) {
             aeroel_structure_free(st);
-            return AEROEL_ERR_RANGE;
+            return aeroel__fail(e, AEROEL_ERR_RANGE, NULL, "length", 1, length,
+                                "the mass or stiffness matrix overflows for this section and "
+                                "length");
         }
     return AEROEL_OK;
+}
+
+AEROEL_DEF int aeroel_structure_init(aeroel_structure *st, const aeroel_section *sec,
+                                     double length, int n)
+{
+    if (!st) return AEROEL_ERR_NULL;
+    return aeroel__err_finish(&st->error, aeroel__structure_init(st, sec, length, n),
+                              "aeroel_structure_init");
 }
 
 AEROEL_DEF int aeroel_structure_fields(const aeroel_structure *st, const double *q, double z,
@@ -1984,21 +2297,44 @@ AEROEL_DEF int aeroel_indicial_wagner(aeroel_indicial *fit)
 
 #define AEROEL__MACH_MIN_LOADS AEROEL_INDICIAL_MACH_MIN
 
-static int aeroel__check_wing(const aeroel_wing *w)
+static int aeroel__check_wing(const aeroel_wing *w, aeroel_error *e)
 {
-    if (!aeroel__finite(w->semichord) || !aeroel__finite(w->a) || !aeroel__finite(w->sweep_deg))
-        return AEROEL_ERR_NONFINITE;
-    if (w->semichord <= 0.0) return AEROEL_ERR_VALUE;
-    if (w->semichord < AEROEL_LENGTH_MIN || w->semichord > AEROEL_LENGTH_MAX) return AEROEL_ERR_RANGE;
-    if (w->a <= -1.0 || w->a >= 1.0) return AEROEL_ERR_RANGE;        /* axis inside the chord */
-    if (fabs(w->sweep_deg) > AEROEL_SWEEP_MAX) return AEROEL_ERR_RANGE;
-    if (w->lag_functions < 0 || w->lag_functions > AEROEL_MAX_FUNCS + 2) return AEROEL_ERR_SIZE;
-    if (w->model < AEROEL_AERO_COMPRESSIBLE || w->model > AEROEL_AERO_NONE ||
-        (w->lift_slope != AEROEL_SLOPE_DIEDERICH && w->lift_slope != AEROEL_SLOPE_2D) ||
-        (w->normalisation != AEROEL_NORM_CONSISTENT && w->normalisation != AEROEL_NORM_PRINTED) ||
-        (w->indicial_mach != AEROEL_MACH_NORMAL && w->indicial_mach != AEROEL_MACH_FREESTREAM))
-        return AEROEL_ERR_VALUE;
+    char rule[96];
+    AEROEL__TRY(aeroel__need_finite(e, "wing", "semichord", w->semichord));
+    AEROEL__TRY(aeroel__need_finite(e, "wing", "a", w->a));
+    AEROEL__TRY(aeroel__need_finite(e, "wing", "sweep_deg", w->sweep_deg));
+    AEROEL__TRY(aeroel__need_length(e, "wing", "semichord", w->semichord));
+    if (w->a <= -1.0 || w->a >= 1.0)        /* axis inside the chord */
+        return aeroel__fail(e, AEROEL_ERR_RANGE, "wing", "a", 1, w->a,
+                            "the reference axis must lie inside the chord, -1 < a < 1");
+    if (fabs(w->sweep_deg) > AEROEL_SWEEP_MAX) {
+        snprintf(rule, sizeof rule, "|sweep| must be at most AEROEL_SWEEP_MAX = %g deg",
+                 AEROEL_SWEEP_MAX);
+        return aeroel__fail(e, AEROEL_ERR_RANGE, "wing", "sweep_deg", 1, w->sweep_deg, rule);
+    }
+    if (w->lag_functions < 0 || w->lag_functions > AEROEL_MAX_FUNCS + 2)
+        return aeroel__fail(e, AEROEL_ERR_SIZE, "wing", "lag_functions", 1, w->lag_functions,
+                            "must be 0 (automatic) .. AEROEL_MAX_FUNCS + 2");
+    if (w->model < AEROEL_AERO_COMPRESSIBLE || w->model > AEROEL_AERO_NONE)
+        return aeroel__fail(e, AEROEL_ERR_VALUE, "wing", "model", 1, w->model,
+                            "must be one of AEROEL_AERO_*");
+    if (w->lift_slope != AEROEL_SLOPE_DIEDERICH && w->lift_slope != AEROEL_SLOPE_2D)
+        return aeroel__fail(e, AEROEL_ERR_VALUE, "wing", "lift_slope", 1, w->lift_slope,
+                            "must be one of AEROEL_SLOPE_*");
+    if (w->normalisation != AEROEL_NORM_CONSISTENT && w->normalisation != AEROEL_NORM_PRINTED)
+        return aeroel__fail(e, AEROEL_ERR_VALUE, "wing", "normalisation", 1, w->normalisation,
+                            "must be one of AEROEL_NORM_*");
+    if (w->indicial_mach != AEROEL_MACH_NORMAL && w->indicial_mach != AEROEL_MACH_FREESTREAM)
+        return aeroel__fail(e, AEROEL_ERR_VALUE, "wing", "indicial_mach", 1, w->indicial_mach,
+                            "must be one of AEROEL_MACH_*");
     return AEROEL_OK;
+}
+
+AEROEL_DEF int aeroel_check_wing(const aeroel_wing *wing, aeroel_error *err)
+{
+    aeroel__err_clear(err);
+    AEROEL__TRY(aeroel__need_ptr(err, wing, "wing"));
+    return aeroel__check_wing(wing, err);
 }
 
 /* Diederich's lift slope (Eq. 15-16):
@@ -2010,7 +2346,7 @@ AEROEL_DEF int aeroel_lift_slope(const aeroel_wing *wing, double length, double 
     double beta, cl, ce, ar;
     int st;
     if (!wing || !cla) return AEROEL_ERR_NULL;
-    if ((st = aeroel__check_wing(wing)) != AEROEL_OK) return st;
+    if ((st = aeroel__check_wing(wing, NULL)) != AEROEL_OK) return st;
     if (!aeroel__finite(length) || !aeroel__finite(mach)) return AEROEL_ERR_NONFINITE;
     if (length <= 0.0) return AEROEL_ERR_VALUE;
     if (wing->model == AEROEL_AERO_INCOMPRESSIBLE) mach = 0.0;
@@ -2670,19 +3006,27 @@ AEROEL_DEF void aeroel_aeroelastic_free(aeroel_aeroelastic *ae)
     ae->mem = NULL;
 }
 
-AEROEL_DEF int aeroel_aeroelastic_init(aeroel_aeroelastic *ae, const aeroel_structure *st,
-                                       const aeroel_wing *wing)
+static int aeroel__aeroelastic_init(aeroel_aeroelastic *ae, const aeroel_structure *st,
+                                    const aeroel_wing *wing)
 {
     const int nchan = 4;
     double *xg, *wg, Pl[AEROEL_MAX_FUNCS + 3];
     int nd, nl, nq, q, i, j, t, c, m, s_, nls;
+    aeroel_error *e;
     if (!ae) return AEROEL_ERR_NULL;
+    e = &ae->error;
     memset(ae, 0, sizeof *ae);
-    if (!st || !wing || !st->M) return AEROEL_ERR_NULL;
-    if ((s_ = aeroel__check_wing(wing)) != AEROEL_OK) return s_;
+    AEROEL__TRY(aeroel__need_ptr(e, st, "st"));
+    AEROEL__TRY(aeroel__need_ptr(e, wing, "wing"));
+    if (!st->M)
+        return aeroel__fail(e, AEROEL_ERR_NULL, NULL, "st", 0, 0.0,
+                            "not initialised (aeroel_structure_init) or already freed");
+    if ((s_ = aeroel__check_wing(wing, e)) != AEROEL_OK) return s_;
     /* one function per field cannot bend and twist the span into a
        divergence shape (it answered "no divergence" where n >= 2 diverges) */
-    if (wing->model != AEROEL_AERO_NONE && st->nfun < 2) return AEROEL_ERR_SIZE;
+    if (wing->model != AEROEL_AERO_NONE && st->nfun < 2)
+        return aeroel__fail(e, AEROEL_ERR_SIZE, "st", "nfun", 1, st->nfun,
+                            "an aeroelastic model needs at least 2 functions per field");
     ae->st = st;
     ae->wing = *wing;
     nd = ae->ndof = st->ndof;
@@ -2748,15 +3092,94 @@ AEROEL_DEF int aeroel_aeroelastic_init(aeroel_aeroelastic *ae, const aeroel_stru
     return AEROEL_OK;
 }
 
+AEROEL_DEF int aeroel_aeroelastic_init(aeroel_aeroelastic *ae, const aeroel_structure *st,
+                                       const aeroel_wing *wing)
+{
+    int s_;
+    if (ae) aeroel__err_clear(&ae->error);
+    s_ = aeroel__aeroelastic_init(ae, st, wing);
+    return ae ? aeroel__err_finish(&ae->error, s_, "aeroel_aeroelastic_init") : s_;
+}
+
+/* A flow for aerodynamic model `model`. Its inputs are named "<pre>.density"
+ * and so on (pre NULL: "density"), the Mach number `mach_name` when given
+ * (a search's "o.mach_to", a V-g's "mach[3]"). */
+static int aeroel__check_flow_model(int model, const aeroel_flow *f, const char *pre,
+                                    const char *mach_name, aeroel_error *e)
+{
+    char mname[48] = "";
+    if (!mach_name) {
+        aeroel__cat(mname, sizeof mname, pre);
+        aeroel__cat(mname, sizeof mname, pre ? ".mach" : "mach");
+        mach_name = mname;
+    }
+    AEROEL__TRY(aeroel__need_finite(e, pre, "density", f->density));
+    AEROEL__TRY(aeroel__need_finite(e, pre, "speed_of_sound", f->speed_of_sound));
+    AEROEL__TRY(aeroel__need_finite(e, NULL, mach_name, f->mach));
+    AEROEL__TRY(aeroel__need_positive(e, pre, "density", f->density));
+    AEROEL__TRY(aeroel__need_positive(e, pre, "speed_of_sound", f->speed_of_sound));
+    if (model == AEROEL_AERO_NONE)
+        return f->mach >= 0.0 ? AEROEL_OK
+                              : aeroel__fail(e, AEROEL_ERR_RANGE, NULL, mach_name, 1, f->mach,
+                                             "must not be negative");
+    if (f->mach <= 0.0)
+        return aeroel__fail(e, AEROEL_ERR_RANGE, NULL, mach_name, 1, f->mach,
+                            "the aerodynamic models need a positive Mach number");
+    if (model == AEROEL_AERO_COMPRESSIBLE && f->mach >= 1.0)
+        return aeroel__fail(e, AEROEL_ERR_RANGE, NULL, mach_name, 1, f->mach,
+                            "the compressible model is subsonic: Mach number < 1");
+    return AEROEL_OK;
+}
+
+/* ae not NULL: its scratch exists */
+static int aeroel__need_ae(aeroel_aeroelastic *ae)
+{
+    if (!ae) return AEROEL_ERR_NULL;
+    if (!ae->mem || !ae->st)
+        return aeroel__fail(&ae->error, AEROEL_ERR_NULL, NULL, "ae", 0, 0.0,
+                            "not initialised (aeroel_aeroelastic_init) or already freed");
+    return AEROEL_OK;
+}
+
+/* a search path: finite, step and tol > 0, mach_from <= mach_to, at most
+ * 1e6 coarse steps (a step of 1e-300 used to run forever), both ends valid
+ * flows at density, speed_of_sound */
+static int aeroel__check_search(aeroel_aeroelastic *ae, const aeroel_search *sr, double density,
+                                double speed_of_sound)
+{
+    aeroel_error *e = &ae->error;
+    aeroel_flow f;
+    AEROEL__TRY(aeroel__need_finite(e, "o", "mach_from", sr->mach_from));
+    AEROEL__TRY(aeroel__need_finite(e, "o", "mach_to", sr->mach_to));
+    AEROEL__TRY(aeroel__need_finite(e, "o", "step", sr->step));
+    AEROEL__TRY(aeroel__need_finite(e, "o", "tol", sr->tol));
+    AEROEL__TRY(aeroel__need_positive(e, "o", "step", sr->step));
+    AEROEL__TRY(aeroel__need_positive(e, "o", "tol", sr->tol));
+    if (sr->mach_to < sr->mach_from)
+        return aeroel__fail(e, AEROEL_ERR_VALUE, "o", "mach_to", 1, sr->mach_to,
+                            "must not be below o.mach_from");
+    if ((sr->mach_to - sr->mach_from) / sr->step > 1e6)
+        return aeroel__fail(e, AEROEL_ERR_SIZE, "o", "step", 1, sr->step,
+                            "more than 1e6 coarse steps from o.mach_from to o.mach_to");
+    f.density = density; f.speed_of_sound = speed_of_sound; f.mach = sr->mach_from;
+    AEROEL__TRY(aeroel__check_flow_model(ae->wing.model, &f, NULL, "o.mach_from", e));
+    f.mach = sr->mach_to;
+    return aeroel__check_flow_model(ae->wing.model, &f, NULL, "o.mach_to", e);
+}
+
 static int aeroel__check_flow(const aeroel_aeroelastic *ae, const aeroel_flow *f)
 {
-    if (!aeroel__finite(f->density) || !aeroel__finite(f->speed_of_sound) || !aeroel__finite(f->mach))
-        return AEROEL_ERR_NONFINITE;
-    if (f->density <= 0.0 || f->speed_of_sound <= 0.0) return AEROEL_ERR_VALUE;
-    if (ae->wing.model == AEROEL_AERO_NONE) return f->mach >= 0.0 ? AEROEL_OK : AEROEL_ERR_RANGE;
-    if (f->mach <= 0.0) return AEROEL_ERR_RANGE;
-    if (ae->wing.model == AEROEL_AERO_COMPRESSIBLE && f->mach >= 1.0) return AEROEL_ERR_RANGE;
-    return AEROEL_OK;
+    return aeroel__check_flow_model(ae->wing.model, f, "flow", NULL, NULL);
+}
+
+AEROEL_DEF int aeroel_check_flow(const aeroel_wing *wing, const aeroel_flow *flow,
+                                 aeroel_error *err)
+{
+    aeroel__err_clear(err);
+    AEROEL__TRY(aeroel__need_ptr(err, wing, "wing"));
+    AEROEL__TRY(aeroel__need_ptr(err, flow, "flow"));
+    AEROEL__TRY(aeroel__check_wing(wing, err));
+    return aeroel__check_flow_model(wing->model, flow, "flow", NULL, err);
 }
 
 AEROEL_DEF int aeroel_strip_response(const aeroel_wing *wing, double length,
@@ -2766,7 +3189,7 @@ AEROEL_DEF int aeroel_strip_response(const aeroel_wing *wing, double length,
     double w, U, Un;
     int mode, t, g, i, s_;
     if (!wing || !flow || !out) return AEROEL_ERR_NULL;
-    if ((s_ = aeroel__check_wing(wing)) != AEROEL_OK) return s_;
+    if ((s_ = aeroel__check_wing(wing, NULL)) != AEROEL_OK) return s_;
     if (!aeroel__finite(k) || !aeroel__finite(length) || !aeroel__finite(flow->density) ||
         !aeroel__finite(flow->speed_of_sound) || !aeroel__finite(flow->mach))
         return AEROEL_ERR_NONFINITE;
@@ -2859,17 +3282,21 @@ static void aeroel__tip_damping(const aeroel_structure *st, const aeroel__loads 
  * aerodynamic forces int (L N_v0 + T N_phi) dz, and the lag fields
  * W_gi(z) = sum_m P_m(z) w_gim projected on the Legendre polynomials:
  *   (L / (2m + 1)) dw_gim/dt = rate (int P_m u_g dz - b_i (L / (2m + 1)) w_gim). */
-AEROEL_DEF int aeroel_state_matrix(aeroel_aeroelastic *ae, const aeroel_flow *flow,
-                                   double *A, int lda)
+static int aeroel__state_matrix(aeroel_aeroelastic *ae, const aeroel_flow *flow,
+                                double *A, int lda)
 {
     aeroel__loads ld;
     const aeroel_structure *st;
     int nd, nl, ns, nls, i, j, c, t, g, k, m, s_;
     double *S, *P, *Mt, *Kt, *Ct, *E, *R;
     size_t nn;
-    if (!ae || !flow || !A || !ae->mem) return AEROEL_ERR_NULL;
-    if (lda < ae->nstate) return AEROEL_ERR_SIZE;
-    if ((s_ = aeroel__check_flow(ae, flow)) != AEROEL_OK) return s_;
+    AEROEL__TRY(aeroel__need_ae(ae));
+    AEROEL__TRY(aeroel__need_ptr(&ae->error, flow, "flow"));
+    AEROEL__TRY(aeroel__need_ptr(&ae->error, A, "A"));
+    if (lda < ae->nstate)
+        return aeroel__fail(&ae->error, AEROEL_ERR_SIZE, NULL, "lda", 1, lda,
+                            "must be at least ae.nstate");
+    AEROEL__TRY(aeroel__check_flow_model(ae->wing.model, flow, "flow", NULL, &ae->error));
     if ((s_ = aeroel__load_coeffs(&ae->wing, ae->st->length, flow, &ld)) != AEROEL_OK) return s_;
     if (ld.nlag != ae->nlag) return AEROEL_ERR_RANGE;
     st = ae->st;
@@ -2939,10 +3366,24 @@ AEROEL_DEF int aeroel_state_matrix(aeroel_aeroelastic *ae, const aeroel_flow *fl
                 if (ld.cpl[k] != 0.0)
                     row[2 * nd + (g * ld.nlag + aeroel__lag_partner(&ld, k)) * nl + m] = ld.rate * ld.cpl[k];
             }
+    /* each input within its range can still combine into overflow (a speed
+       of sound of 1e300, a subnormal Mach number): refuse, as the header says */
     for (i = 0; i < ns; i++)
         for (j = 0; j < ns; j++)
-            if (!aeroel__finite(A[(size_t)i * lda + j])) return AEROEL_ERR_NONFINITE;
+            if (!aeroel__finite(A[(size_t)i * lda + j]))
+                return aeroel__fail(&ae->error, AEROEL_ERR_RANGE, NULL, "flow", 0, 0.0,
+                                    "the state matrix overflows for this flow and wing "
+                                    "(dynamic pressure or U / b out of range)");
     return AEROEL_OK;
+}
+
+AEROEL_DEF int aeroel_state_matrix(aeroel_aeroelastic *ae, const aeroel_flow *flow,
+                                   double *A, int lda)
+{
+    int s_;
+    if (ae) aeroel__err_clear(&ae->error);
+    s_ = aeroel__state_matrix(ae, flow, A, lda);
+    return ae ? aeroel__err_finish(&ae->error, s_, "aeroel_state_matrix") : s_;
 }
 
 /* ========================================================================== */
@@ -4393,18 +4834,18 @@ static int aeroel__coalescence(aeroel_aeroelastic *ae, double density, double so
  * proximity (smooth in M, so the Illinois variant of false position
  * converges superlinearly), with bisection whenever two steps have not
  * halved the bracket. */
-AEROEL_DEF int aeroel_stability(aeroel_aeroelastic *ae, double density, double speed_of_sound,
-                                const aeroel_search *o, aeroel_instability *res)
+static int aeroel__stability(aeroel_aeroelastic *ae, double density, double speed_of_sound,
+                             const aeroel_search *o, aeroel_instability *res)
 {
     aeroel_search sr;
     aeroel_flow f;
     double *A, *V, *wr, *wi, *lr, *li, g, tol, ml, mu, m, gl = 0.0, gu = 0.0;
     double ur = 0.0, ui = 0.0, vr = 0.0, vi = 0.0;   /* critical eigenvalue at mu and at ml */
     int ns, s_ = AEROEL_OK, side = 0, it, i, k, found;
-    if (!res) return AEROEL_ERR_NULL;
+    if (!res) return aeroel__need_ptr(ae ? &ae->error : NULL, res, "res");
     memset(res, 0, sizeof *res);
     aeroel__set_code(res->code, "-");
-    if (!ae || !ae->mem) return AEROEL_ERR_NULL;
+    AEROEL__TRY(aeroel__need_ae(ae));
     sr.mach_from = 0.05; sr.step = 0.1; sr.tol = 1e-4; sr.skip_coalescence = 0;
     sr.mach_to = ae->wing.model == AEROEL_AERO_COMPRESSIBLE ? AEROEL_INDICIAL_MACH_MAX : 0.95;
     if (o) {
@@ -4414,16 +4855,8 @@ AEROEL_DEF int aeroel_stability(aeroel_aeroelastic *ae, double density, double s
         if (o->tol != 0.0) sr.tol = o->tol;
         sr.skip_coalescence = o->skip_coalescence;
     }
-    if (!aeroel__finite(sr.mach_from) || !aeroel__finite(sr.mach_to) || !aeroel__finite(sr.step) ||
-        !aeroel__finite(sr.tol))
-        return AEROEL_ERR_NONFINITE;
-    if (sr.step <= 0.0 || sr.tol <= 0.0 || sr.mach_to < sr.mach_from) return AEROEL_ERR_VALUE;
-    /* at most 1e6 coarse steps (a step of 1e-300 used to run forever) */
-    if ((sr.mach_to - sr.mach_from) / sr.step > 1e6) return AEROEL_ERR_SIZE;
-    f.density = density; f.speed_of_sound = speed_of_sound; f.mach = sr.mach_from;
-    if ((s_ = aeroel__check_flow(ae, &f)) != AEROEL_OK) return s_;
-    f.mach = sr.mach_to;
-    if ((s_ = aeroel__check_flow(ae, &f)) != AEROEL_OK) return s_;
+    AEROEL__TRY(aeroel__check_search(ae, &sr, density, speed_of_sound));
+    f.density = density; f.speed_of_sound = speed_of_sound; f.mach = sr.mach_to;
     ns = ae->nstate;
     A = (double *)AEROEL_MALLOC(sizeof(double) * ((size_t)2 * ns * ns + 4 * (size_t)ns));
     if (!A) return AEROEL_ERR_NOMEM;
@@ -4530,19 +4963,37 @@ done:
     return s_;
 }
 
-AEROEL_DEF int aeroel_critical_mode(aeroel_aeroelastic *ae, double density, double speed_of_sound,
-                                    const aeroel_instability *res, double lambda[2], double *xr,
-                                    double *xi)
+AEROEL_DEF int aeroel_stability(aeroel_aeroelastic *ae, double density, double speed_of_sound,
+                                const aeroel_search *o, aeroel_instability *res)
+{
+    int s_;
+    if (ae) aeroel__err_clear(&ae->error);
+    s_ = aeroel__stability(ae, density, speed_of_sound, o, res);
+    return ae ? aeroel__err_finish(&ae->error, s_, "aeroel_stability") : s_;
+}
+
+static int aeroel__critical_mode(aeroel_aeroelastic *ae, double density, double speed_of_sound,
+                                 const aeroel_instability *res, double lambda[2], double *xr,
+                                 double *xi)
 {
     aeroel_flow f;
     double *A, *V, *wr, *wi, pr = 0.0, pi = 0.0, pm = -1.0;
     int ns, k, i, s_;
-    if (!ae || !ae->mem || !res || !lambda || !xr) return AEROEL_ERR_NULL;
-    if (res->type != AEROEL_FLUTTER && res->type != AEROEL_DIVERGENCE) return AEROEL_ERR_VALUE;
-    if (res->type == AEROEL_FLUTTER && !xi) return AEROEL_ERR_NULL;
+    AEROEL__TRY(aeroel__need_ae(ae));
+    AEROEL__TRY(aeroel__need_ptr(&ae->error, res, "res"));
+    AEROEL__TRY(aeroel__need_ptr(&ae->error, lambda, "lambda"));
+    AEROEL__TRY(aeroel__need_ptr(&ae->error, xr, "xr"));
+    if (res->type != AEROEL_FLUTTER && res->type != AEROEL_DIVERGENCE)
+        return aeroel__fail(&ae->error, AEROEL_ERR_VALUE, "res", "type", 1, res->type,
+                            "a stable result has no critical mode");
+    if (res->type == AEROEL_FLUTTER && !xi)
+        return aeroel__fail(&ae->error, AEROEL_ERR_NULL, NULL, "xi", 0, 0.0,
+                            "is NULL (a flutter mode is complex)");
     f.density = density; f.speed_of_sound = speed_of_sound; f.mach = res->mach;
-    if ((s_ = aeroel__check_flow(ae, &f)) != AEROEL_OK) return s_;
-    if (!aeroel__finite(res->frequency) || res->frequency < 0.0) return AEROEL_ERR_VALUE;
+    AEROEL__TRY(aeroel__check_flow_model(ae->wing.model, &f, NULL, "res.mach", &ae->error));
+    if (!aeroel__finite(res->frequency) || res->frequency < 0.0)
+        return aeroel__fail(&ae->error, AEROEL_ERR_VALUE, "res", "frequency", 1, res->frequency,
+                            "must be finite and not negative");
     ns = ae->nstate;
     A = (double *)AEROEL_MALLOC(sizeof(double) * ((size_t)2 * ns * ns + 2 * (size_t)ns));
     if (!A) return AEROEL_ERR_NOMEM;
@@ -4565,6 +5016,16 @@ AEROEL_DEF int aeroel_critical_mode(aeroel_aeroelastic *ae, double density, doub
 done:
     AEROEL_FREE(A);
     return s_;
+}
+
+AEROEL_DEF int aeroel_critical_mode(aeroel_aeroelastic *ae, double density, double speed_of_sound,
+                                    const aeroel_instability *res, double lambda[2], double *xr,
+                                    double *xi)
+{
+    int s_;
+    if (ae) aeroel__err_clear(&ae->error);
+    s_ = aeroel__critical_mode(ae, density, speed_of_sound, res, lambda, xr, xi);
+    return ae ? aeroel__err_finish(&ae->error, s_, "aeroel_critical_mode") : s_;
 }
 
 /* |a^H M b|^2 / (a^H M a  b^H M b) for complex a = ar + i ai, b = br + i bi;
@@ -4750,13 +5211,32 @@ static int aeroel__vg_check(aeroel_aeroelastic *ae, double density, double speed
                             const double *mach)
 {
     aeroel_flow f;
-    int im, s_;
+    char name[32];
+    int im;
     f.density = density; f.speed_of_sound = speed_of_sound;
     for (im = 0; im < nmach; im++) {
         f.mach = mach[im];
-        if ((s_ = aeroel__check_flow(ae, &f)) != AEROEL_OK) return s_;
+        aeroel__name_at(name, sizeof name, "mach", im);
+        AEROEL__TRY(aeroel__check_flow_model(ae->wing.model, &f, NULL, name, &ae->error));
     }
     return AEROEL_OK;
+}
+
+static int aeroel__vg(aeroel_aeroelastic *ae, double density, double speed_of_sound,
+                      int nmach, const double *mach, int nmodes, double *sigma,
+                      double *omega)
+{
+    AEROEL__TRY(aeroel__need_ae(ae));
+    AEROEL__TRY(aeroel__need_ptr(&ae->error, mach, "mach"));
+    AEROEL__TRY(aeroel__need_ptr(&ae->error, sigma, "sigma"));
+    AEROEL__TRY(aeroel__need_ptr(&ae->error, omega, "omega"));
+    if (nmach < 1)
+        return aeroel__fail(&ae->error, AEROEL_ERR_SIZE, NULL, "nmach", 1, nmach, "must be >= 1");
+    if (nmodes < 1 || nmodes > ae->ndof)
+        return aeroel__fail(&ae->error, AEROEL_ERR_SIZE, NULL, "nmodes", 1, nmodes,
+                            "must be 1 .. ae.ndof");
+    AEROEL__TRY(aeroel__vg_check(ae, density, speed_of_sound, nmach, mach));
+    return aeroel__vg_track(ae, density, speed_of_sound, nmach, mach, nmodes, sigma, omega, 0.05);
 }
 
 AEROEL_DEF int aeroel_vg(aeroel_aeroelastic *ae, double density, double speed_of_sound,
@@ -4764,22 +5244,25 @@ AEROEL_DEF int aeroel_vg(aeroel_aeroelastic *ae, double density, double speed_of
                          double *omega)
 {
     int s_;
-    if (!ae || !ae->mem || !mach || !sigma || !omega) return AEROEL_ERR_NULL;
-    if (nmach < 1 || nmodes < 1 || nmodes > ae->ndof) return AEROEL_ERR_SIZE;
-    if ((s_ = aeroel__vg_check(ae, density, speed_of_sound, nmach, mach)) != AEROEL_OK) return s_;
-    return aeroel__vg_track(ae, density, speed_of_sound, nmach, mach, nmodes, sigma, omega, 0.05);
+    if (ae) aeroel__err_clear(&ae->error);
+    s_ = aeroel__vg(ae, density, speed_of_sound, nmach, mach, nmodes, sigma, omega);
+    return ae ? aeroel__err_finish(&ae->error, s_, "aeroel_vg") : s_;
 }
 
-AEROEL_DEF int aeroel_vg_static(aeroel_aeroelastic *ae, double density, double speed_of_sound,
-                                int nmach, const double *mach, double *sigma, double *omega,
-                                double *mach_div)
+static int aeroel__vg_static(aeroel_aeroelastic *ae, double density, double speed_of_sound,
+                             int nmach, const double *mach, double *sigma, double *omega,
+                             double *mach_div)
 {
     aeroel_flow f;
     double *A, *V, *wr, *wi, *x0r, *x0i, *tr, *ti, *br, *bi, md = INFINITY, ud, top = 0.0;
     int ns, s_, im, side, i;
-    if (!ae || !ae->mem || !mach || !sigma || !omega) return AEROEL_ERR_NULL;
-    if (nmach < 1) return AEROEL_ERR_SIZE;
-    if ((s_ = aeroel__vg_check(ae, density, speed_of_sound, nmach, mach)) != AEROEL_OK) return s_;
+    AEROEL__TRY(aeroel__need_ae(ae));
+    AEROEL__TRY(aeroel__need_ptr(&ae->error, mach, "mach"));
+    AEROEL__TRY(aeroel__need_ptr(&ae->error, sigma, "sigma"));
+    AEROEL__TRY(aeroel__need_ptr(&ae->error, omega, "omega"));
+    if (nmach < 1)
+        return aeroel__fail(&ae->error, AEROEL_ERR_SIZE, NULL, "nmach", 1, nmach, "must be >= 1");
+    AEROEL__TRY(aeroel__vg_check(ae, density, speed_of_sound, nmach, mach));
     for (im = 0; im < nmach; im++) {
         sigma[im] = omega[im] = NAN;
         if (mach[im] > top) top = mach[im];
@@ -4846,6 +5329,16 @@ done:
     return s_;
 }
 
+AEROEL_DEF int aeroel_vg_static(aeroel_aeroelastic *ae, double density, double speed_of_sound,
+                                int nmach, const double *mach, double *sigma, double *omega,
+                                double *mach_div)
+{
+    int s_;
+    if (ae) aeroel__err_clear(&ae->error);
+    s_ = aeroel__vg_static(ae, density, speed_of_sound, nmach, mach, sigma, omega, mach_div);
+    return ae ? aeroel__err_finish(&ae->error, s_, "aeroel_vg_static") : s_;
+}
+
 /* Steady generalised aerodynamic stiffness per unit q_n at a Mach number:
  * the lag states at rest, W_gi = u_g / b_i, in the loads of Eq. 10-19. */
 static int aeroel__steady_aero(aeroel_aeroelastic *ae, const aeroel_flow *f, double *Ka)
@@ -4894,16 +5387,18 @@ static int aeroel__qdiv(aeroel_aeroelastic *ae, const aeroel_flow *f, double *wo
     return AEROEL_OK;
 }
 
-AEROEL_DEF int aeroel_divergence(aeroel_aeroelastic *ae, double density, double speed_of_sound,
-                                 double *mach, double *speed)
+static int aeroel__divergence(aeroel_aeroelastic *ae, double density, double speed_of_sound,
+                              double *mach, double *speed)
 {
     aeroel_flow f;
     double *work, qd = INFINITY, cl, U = INFINITY, M = 0.3;
     int nd, s_ = AEROEL_OK, it;
-    if (!ae || !ae->mem) return AEROEL_ERR_NULL;
-    if (ae->wing.model == AEROEL_AERO_NONE) return AEROEL_ERR_VALUE;
+    AEROEL__TRY(aeroel__need_ae(ae));
+    if (ae->wing.model == AEROEL_AERO_NONE)
+        return aeroel__fail(&ae->error, AEROEL_ERR_VALUE, "ae.wing", "model", 1, ae->wing.model,
+                            "the structure alone (AEROEL_AERO_NONE) has no divergence");
     f.density = density; f.speed_of_sound = speed_of_sound; f.mach = 0.5;
-    if ((s_ = aeroel__check_flow(ae, &f)) != AEROEL_OK) return s_;
+    AEROEL__TRY(aeroel__check_flow_model(ae->wing.model, &f, NULL, NULL, &ae->error));
     nd = ae->ndof;
     work = (double *)AEROEL_MALLOC(sizeof(double) * (2 * (size_t)nd * nd + 2 * (size_t)nd));
     if (!work) return AEROEL_ERR_NOMEM;
@@ -4954,6 +5449,15 @@ out:
         if (speed) *speed = U;
     }
     return s_;
+}
+
+AEROEL_DEF int aeroel_divergence(aeroel_aeroelastic *ae, double density, double speed_of_sound,
+                                 double *mach, double *speed)
+{
+    int s_;
+    if (ae) aeroel__err_clear(&ae->error);
+    s_ = aeroel__divergence(ae, density, speed_of_sound, mach, speed);
+    return ae ? aeroel__err_finish(&ae->error, s_, "aeroel_divergence") : s_;
 }
 
 
@@ -5084,8 +5588,8 @@ static int aeroel__pk_root(const aeroel_aeroelastic *ae, const aeroel_flow *f, a
     return AEROEL_ERR_NOCONV;
 }
 
-AEROEL_DEF int aeroel_flutter_pk(aeroel_aeroelastic *ae, double density, double speed_of_sound,
-                                 const aeroel_search *o, aeroel_instability *res)
+static int aeroel__flutter_pk(aeroel_aeroelastic *ae, double density, double speed_of_sound,
+                              const aeroel_search *o, aeroel_instability *res)
 {
     enum { NB = 6 };
     aeroel_search sr;
@@ -5094,11 +5598,13 @@ AEROEL_DEF int aeroel_flutter_pk(aeroel_aeroelastic *ae, double density, double 
     aeroel__cx *mem, *xb, *xs, *work, pb[NB], ps[NB];
     double mprev, m;
     int nd, nb, s_, i, j, k, found = -1;
-    if (!res) return AEROEL_ERR_NULL;
+    if (!res) return aeroel__need_ptr(ae ? &ae->error : NULL, res, "res");
     memset(res, 0, sizeof *res);
     aeroel__set_code(res->code, "-");
-    if (!ae || !ae->mem) return AEROEL_ERR_NULL;
-    if (ae->wing.model == AEROEL_AERO_NONE) return AEROEL_ERR_VALUE;
+    AEROEL__TRY(aeroel__need_ae(ae));
+    if (ae->wing.model == AEROEL_AERO_NONE)
+        return aeroel__fail(&ae->error, AEROEL_ERR_VALUE, "ae.wing", "model", 1, ae->wing.model,
+                            "the structure alone (AEROEL_AERO_NONE) has no flutter");
     sr.mach_from = 0.05; sr.step = 0.05; sr.tol = 1e-4; sr.skip_coalescence = 1;
     sr.mach_to = ae->wing.model == AEROEL_AERO_COMPRESSIBLE ? AEROEL_INDICIAL_MACH_MAX : 0.95;
     if (o) {
@@ -5107,15 +5613,8 @@ AEROEL_DEF int aeroel_flutter_pk(aeroel_aeroelastic *ae, double density, double 
         if (o->step != 0.0) sr.step = o->step;
         if (o->tol != 0.0) sr.tol = o->tol;
     }
-    if (!aeroel__finite(sr.mach_from) || !aeroel__finite(sr.mach_to) || !aeroel__finite(sr.step) ||
-        !aeroel__finite(sr.tol))
-        return AEROEL_ERR_NONFINITE;
-    if (sr.step <= 0.0 || sr.tol <= 0.0 || sr.mach_to < sr.mach_from) return AEROEL_ERR_VALUE;
-    if ((sr.mach_to - sr.mach_from) / sr.step > 1e6) return AEROEL_ERR_SIZE;
-    f.density = density; f.speed_of_sound = speed_of_sound; f.mach = sr.mach_from;
-    if ((s_ = aeroel__check_flow(ae, &f)) != AEROEL_OK) return s_;
-    f.mach = sr.mach_to;
-    if ((s_ = aeroel__check_flow(ae, &f)) != AEROEL_OK) return s_;
+    AEROEL__TRY(aeroel__check_search(ae, &sr, density, speed_of_sound));
+    f.density = density; f.speed_of_sound = speed_of_sound; f.mach = sr.mach_to;
     nd = ae->ndof;
     if ((s_ = aeroel_modes_compute(ae->st, &md)) != AEROEL_OK) return s_;
     nb = nd < NB ? nd : NB;
@@ -5194,6 +5693,15 @@ done:
     return s_;
 }
 
+AEROEL_DEF int aeroel_flutter_pk(aeroel_aeroelastic *ae, double density, double speed_of_sound,
+                                 const aeroel_search *o, aeroel_instability *res)
+{
+    int s_;
+    if (ae) aeroel__err_clear(&ae->error);
+    s_ = aeroel__flutter_pk(ae, density, speed_of_sound, o, res);
+    return ae ? aeroel__err_finish(&ae->error, s_, "aeroel_flutter_pk") : s_;
+}
+
 /* ========================================================================== */
 /*  9. TIME RESPONSE                                                            */
 /* ========================================================================== */
@@ -5235,20 +5743,25 @@ static double aeroel__rk4_radius(double ux, double uy)
     return lo;
 }
 
-static int aeroel__resp_check_opt(const aeroel_response_options *o)
+static int aeroel__resp_check_opt(const aeroel_response_options *o, aeroel_error *e)
 {
-    if (!aeroel__finite(o->duration) || !aeroel__finite(o->step) ||
-        !aeroel__finite(o->sample_interval))
-        return AEROEL_ERR_NONFINITE;
-    if (!(o->duration > 0.0) || o->step < 0.0 || o->sample_interval < 0.0 || o->nquad < 0)
-        return AEROEL_ERR_VALUE;
-    if (o->nquad > 4096) return AEROEL_ERR_SIZE;
+    AEROEL__TRY(aeroel__need_finite(e, "opt", "duration", o->duration));
+    AEROEL__TRY(aeroel__need_finite(e, "opt", "step", o->step));
+    AEROEL__TRY(aeroel__need_finite(e, "opt", "sample_interval", o->sample_interval));
+    AEROEL__TRY(aeroel__need_positive(e, "opt", "duration", o->duration));
+    AEROEL__TRY(aeroel__need_nonneg(e, "opt", "step", o->step));
+    AEROEL__TRY(aeroel__need_nonneg(e, "opt", "sample_interval", o->sample_interval));
+    if (o->nquad < 0)
+        return aeroel__fail(e, AEROEL_ERR_VALUE, "opt", "nquad", 1, o->nquad,
+                            "must not be negative (0: automatic)");
+    if (o->nquad > 4096)
+        return aeroel__fail(e, AEROEL_ERR_SIZE, "opt", "nquad", 1, o->nquad, "must be <= 4096");
     return AEROEL_OK;
 }
 
 /* step, stability limit and counts, from A (ns x ns) and a scratch copy */
 static int aeroel__resp_plan(int ns, const double *A, double *work, const aeroel_response_options *o,
-                             aeroel_response_result *res)
+                             aeroel_response_result *res, aeroel_error *e)
 {
     double *a = work, *wr = work + (size_t)ns * ns, *wi = wr + ns, hlim = INFINITY, rho = 0.0, h;
     double nsamp, nstep;
@@ -5265,7 +5778,12 @@ static int aeroel__resp_plan(int ns, const double *A, double *work, const aeroel
     }
     res->spectral_radius = rho;
     res->max_step = hlim;
-    if (o->step > 0.0 && o->step > hlim) return AEROEL_ERR_RANGE;
+    if (o->step > 0.0 && o->step > hlim) {
+        char rule[128];
+        snprintf(rule, sizeof rule, "above the RK4 stability limit %.6g s of this state matrix "
+                 "(res.max_step)", hlim);
+        return aeroel__fail(e, AEROEL_ERR_RANGE, "opt", "step", 1, o->step, rule);
+    }
     h = o->step > 0.0 ? o->step : AEROEL__RK4_SAFETY * hlim;
     if (!(h < INFINITY)) h = o->sample_interval > 0.0 ? o->sample_interval : o->duration;
     if (h > o->duration) h = o->duration;
@@ -5274,13 +5792,17 @@ static int aeroel__resp_plan(int ns, const double *A, double *work, const aeroel
         if (mm < 1.0) mm = 1.0;
         nsamp = floor(o->duration / o->sample_interval * (1.0 + 1e-12)) + 1.0;
         nstep = (nsamp - 1.0) * mm;
-        if (mm > 2147483647.0 || nsamp > 2147483647.0 || nstep > 2147483647.0) return AEROEL_ERR_SIZE;
+        if (mm > 2147483647.0 || nsamp > 2147483647.0 || nstep > 2147483647.0)
+            return aeroel__fail(e, AEROEL_ERR_SIZE, "opt", "duration", 1, o->duration,
+                                "needs more than 2^31 steps or samples");
         m = (int)mm;
         h = o->sample_interval / m;
     } else {
         nstep = ceil(o->duration / h * (1.0 - 1e-12));
         if (nstep < 1.0) nstep = 1.0;
-        if (nstep + 1.0 > 2147483647.0) return AEROEL_ERR_SIZE;
+        if (nstep + 1.0 > 2147483647.0)
+            return aeroel__fail(e, AEROEL_ERR_SIZE, "opt", "duration", 1, o->duration,
+                                "needs more than 2^31 steps");
         h = o->duration / nstep;
         nsamp = nstep + 1.0;
         m = 1;
@@ -5292,23 +5814,35 @@ static int aeroel__resp_plan(int ns, const double *A, double *work, const aeroel
     return AEROEL_OK;
 }
 
-AEROEL_DEF int aeroel_response_plan(aeroel_aeroelastic *ae, const aeroel_flow *flow,
-                                    const aeroel_response_options *opt,
-                                    aeroel_response_result *res)
+static int aeroel__response_plan(aeroel_aeroelastic *ae, const aeroel_flow *flow,
+                                 const aeroel_response_options *opt,
+                                 aeroel_response_result *res)
 {
     double *A;
     int ns, s_;
-    if (!res) return AEROEL_ERR_NULL;
+    if (!res) return aeroel__need_ptr(ae ? &ae->error : NULL, res, "res");
     memset(res, 0, sizeof *res);
-    if (!ae || !ae->mem || !flow || !opt) return AEROEL_ERR_NULL;
-    if ((s_ = aeroel__resp_check_opt(opt)) != AEROEL_OK) return s_;
+    AEROEL__TRY(aeroel__need_ae(ae));
+    AEROEL__TRY(aeroel__need_ptr(&ae->error, flow, "flow"));
+    AEROEL__TRY(aeroel__need_ptr(&ae->error, opt, "opt"));
+    AEROEL__TRY(aeroel__resp_check_opt(opt, &ae->error));
     ns = ae->nstate;
     A = (double *)AEROEL_MALLOC(sizeof(double) * (2 * (size_t)ns * ns + 2 * (size_t)ns));
     if (!A) return AEROEL_ERR_NOMEM;
     if ((s_ = aeroel_state_matrix(ae, flow, A, ns)) == AEROEL_OK)
-        s_ = aeroel__resp_plan(ns, A, A + (size_t)ns * ns, opt, res);
+        s_ = aeroel__resp_plan(ns, A, A + (size_t)ns * ns, opt, res, &ae->error);
     AEROEL_FREE(A);
     return s_;
+}
+
+AEROEL_DEF int aeroel_response_plan(aeroel_aeroelastic *ae, const aeroel_flow *flow,
+                                    const aeroel_response_options *opt,
+                                    aeroel_response_result *res)
+{
+    int s_;
+    if (ae) aeroel__err_clear(&ae->error);
+    s_ = aeroel__response_plan(ae, flow, opt, res);
+    return ae ? aeroel__err_finish(&ae->error, s_, "aeroel_response_plan") : s_;
 }
 
 /* value functionals at z: v0 and phi of q (nd values each) */
@@ -5617,9 +6151,9 @@ static void aeroel__resp_record(aeroel__resp *w, aeroel_response_output *out, in
     if (out->states) memcpy(out->states + (size_t)k * w->ns, X, sizeof(double) * (size_t)w->ns);
 }
 
-AEROEL_DEF int aeroel_response(aeroel_aeroelastic *ae, const aeroel_flow *flow,
-                               const aeroel_initial *ic, const aeroel_response_options *opt,
-                               aeroel_response_output *out, aeroel_response_result *res)
+static int aeroel__response(aeroel_aeroelastic *ae, const aeroel_flow *flow,
+                            const aeroel_initial *ic, const aeroel_response_options *opt,
+                            aeroel_response_output *out, aeroel_response_result *res)
 {
     aeroel__resp w;
     aeroel__runs R;
@@ -5628,20 +6162,36 @@ AEROEL_DEF int aeroel_response(aeroel_aeroelastic *ae, const aeroel_flow *flow,
     double Pl[AEROEL_MAX_FUNCS + 3], f[AEROEL_MAX_FUNCS], df[AEROEL_MAX_FUNCS], h;
     size_t nval, nbuf, nn;
     int ns, nd, nl, n, nq, nst, i, j, s, q, t, c, m, s_, nrun, step, ks, need;
-    if (!res) return AEROEL_ERR_NULL;
+    char name[32];
+    if (!res) return aeroel__need_ptr(ae ? &ae->error : NULL, res, "res");
     memset(res, 0, sizeof *res);
-    if (!ae || !ae->mem || !ae->st || !flow || !opt || !out) return AEROEL_ERR_NULL;
-    if ((s_ = aeroel__resp_check_opt(opt)) != AEROEL_OK) return s_;
+    AEROEL__TRY(aeroel__need_ae(ae));
+    AEROEL__TRY(aeroel__need_ptr(&ae->error, flow, "flow"));
+    AEROEL__TRY(aeroel__need_ptr(&ae->error, opt, "opt"));
+    AEROEL__TRY(aeroel__need_ptr(&ae->error, out, "out"));
+    AEROEL__TRY(aeroel__resp_check_opt(opt, &ae->error));
     st = ae->st;
-    if (out->nstation < 0 || out->capacity < 0) return AEROEL_ERR_SIZE;
-    if (out->nstation > 0 && !out->z) return AEROEL_ERR_NULL;
+    if (out->nstation < 0)
+        return aeroel__fail(&ae->error, AEROEL_ERR_SIZE, "out", "nstation", 1, out->nstation,
+                            "must not be negative");
+    if (out->capacity < 0)
+        return aeroel__fail(&ae->error, AEROEL_ERR_SIZE, "out", "capacity", 1, out->capacity,
+                            "must not be negative");
+    if (out->nstation > 0 && !out->z)
+        return aeroel__fail(&ae->error, AEROEL_ERR_NULL, NULL, "out.z", 0, 0.0,
+                            "is NULL with out.nstation > 0");
     for (s = 0; s < out->nstation; s++) {
-        if (!aeroel__finite(out->z[s])) return AEROEL_ERR_NONFINITE;
-        if (out->z[s] < 0.0 || out->z[s] > st->length) return AEROEL_ERR_VALUE;
+        aeroel__name_at(name, sizeof name, "out.z", s);
+        AEROEL__TRY(aeroel__need_finite(&ae->error, NULL, name, out->z[s]));
+        if (out->z[s] < 0.0 || out->z[s] > st->length)
+            return aeroel__fail(&ae->error, AEROEL_ERR_VALUE, NULL, name, 1, out->z[s],
+                                "a station must lie on the span, 0 <= z <= length");
     }
     if (ic && ic->kind == AEROEL_IC_STATE && ic->state)
-        for (i = 0; i < ae->nstate; i++)
-            if (!aeroel__finite(ic->state[i])) return AEROEL_ERR_NONFINITE;
+        for (i = 0; i < ae->nstate; i++) {
+            aeroel__name_at(name, sizeof name, "ic.state", i);
+            AEROEL__TRY(aeroel__need_finite(&ae->error, NULL, name, ic->state[i]));
+        }
     ns = ae->nstate; nd = ae->ndof; nl = ae->nleg; n = st->nfun; nst = out->nstation;
     nn = (size_t)ns * ns;
     memset(&w, 0, sizeof w);
@@ -5650,11 +6200,13 @@ AEROEL_DEF int aeroel_response(aeroel_aeroelastic *ae, const aeroel_flow *flow,
     A = (double *)AEROEL_MALLOC(sizeof(double) * (2 * nn + 2 * (size_t)ns));
     if (!A) return AEROEL_ERR_NOMEM;
     if ((s_ = aeroel_state_matrix(ae, flow, A, ns)) != AEROEL_OK) goto done;
-    if ((s_ = aeroel__resp_plan(ns, A, A + nn, opt, res)) != AEROEL_OK) goto done;
+    if ((s_ = aeroel__resp_plan(ns, A, A + nn, opt, res, &ae->error)) != AEROEL_OK) goto done;
     need = res->nsamples;
     res->nsamples = need;
     if ((out->time || out->values || out->states) && need > out->capacity) {
-        s_ = AEROEL_ERR_SIZE;
+        char rule[96];
+        snprintf(rule, sizeof rule, "the run has %d samples (res.nsamples)", need);
+        s_ = aeroel__fail(&ae->error, AEROEL_ERR_SIZE, "out", "capacity", 1, out->capacity, rule);
         goto done;
     }
     if ((s_ = aeroel__load_coeffs(&ae->wing, st->length, flow, &w.ld)) != AEROEL_OK) goto done;
@@ -5781,6 +6333,16 @@ done:
     if (buf) AEROEL_FREE(buf);
     if (R.rowptr) AEROEL_FREE(R.rowptr);
     return s_;
+}
+
+AEROEL_DEF int aeroel_response(aeroel_aeroelastic *ae, const aeroel_flow *flow,
+                               const aeroel_initial *ic, const aeroel_response_options *opt,
+                               aeroel_response_output *out, aeroel_response_result *res)
+{
+    int s_;
+    if (ae) aeroel__err_clear(&ae->error);
+    s_ = aeroel__response(ae, flow, ic, opt, out, res);
+    return ae ? aeroel__err_finish(&ae->error, s_, "aeroel_response") : s_;
 }
 
 #endif /* AEROEL_IMPLEMENTATION_DONE */

@@ -282,11 +282,13 @@ static const char *model_key_line(const cli_wing *w, char *buf, size_t n)
     return buf;
 }
 
-static int analysis_error(const cli_wing *w, const char *what, int s)
+/* an analysis refused or failed: the library's record of which input and why */
+static int analysis_error(const cli_wing *w, const char *what, int s, const aeroel_error *e)
 {
     char b[16];
     model_key_line(w, b, sizeof b);
-    return cli_error(w->file, atoi(b), "aero", "%s failed: %s", what, aeroel_strerror(s));
+    return cli_error(w->file, atoi(b), "aero", "%s failed: %s", what,
+                     e && e->status == s && e->message[0] ? e->message : aeroel_strerror(s));
 }
 
 /* ------------------------------------------------------------ modes --- */
@@ -330,7 +332,7 @@ static int write_shape(const char *path, aeroel_aeroelastic *ae, const cli_model
         return -1000;
     }
     {   /* scale: the larger of the tip deflection and b times the tip twist = 1 */
-        double a[7], b[7], cr, ci, c2, bs = m->wing.semichord;
+        double a[7] = {0}, b[7] = {0}, cr, ci, c2, bs = m->wing.semichord;
         aeroel_structure_fields(&m->st, xr, m->length, a);
         aeroel_structure_fields(&m->st, xi, m->length, b);
         if (hypot(a[0], b[0]) >= bs * hypot(a[3], b[3])) { cr = a[0]; ci = b[0]; }
@@ -386,7 +388,7 @@ static int cmd_flutter(const opts *o, const cli_wing *w, cli_model *m)
     if (s == AEROEL_OK && o->shape) s = write_shape(o->shape, &ae, m, &r);
     aeroel_aeroelastic_free(&ae);
     if (s == -1000) return 1;
-    if (s != AEROEL_OK) return analysis_error(w, o->pk ? "the p-k flutter search" : "the stability search", s);
+    if (s != AEROEL_OK) return analysis_error(w, o->pk ? "the p-k flutter search" : "the stability search", s, &ae.error);
     if (r.type == AEROEL_STABLE)
         printf("type = none\nmach = inf\nspeed = inf\nfrequency = 0\nfrequency_hz = 0\nmode = -\n");
     else
@@ -433,7 +435,7 @@ static int cmd_divergence(const opts *o, const cli_wing *w, cli_model *m)
                m->density, m->speed_of_sound, (double)CLI_MACH_MAX);
         return 0;
     }
-    if (s != AEROEL_OK) return analysis_error(w, "the divergence analysis", s);
+    if (s != AEROEL_OK) return analysis_error(w, "the divergence analysis", s, &ae.error);
     cl = cos(m->wing.sweep_deg * CLI_PI / 180.0);
     if (U == INFINITY || !(U == U))
         printf("speed = inf\nmach = inf\ndynamic_pressure = inf\n");
@@ -504,7 +506,7 @@ static int cmd_vg(const opts *o, const cli_wing *w, cli_model *m)
     s = aeroel_vg(&ae, m->density, m->speed_of_sound, n, mach, nk, sig, om);
     if (s == AEROEL_OK) s = aeroel_vg_static(&ae, m->density, m->speed_of_sound, n, mach, ds, dw, NULL);
     aeroel_aeroelastic_free(&ae);
-    if (s != AEROEL_OK) { free(mach); return analysis_error(w, "the V-g analysis", s); }
+    if (s != AEROEL_OK) { free(mach); return analysis_error(w, "the V-g analysis", s, &ae.error); }
     printf("mach,speed,mode,sigma,omega_rad_s,zeta\n");
     for (i = 0; i < n; i++) {
         if (ds[i] == ds[i]) {   /* mode 0: the root that becomes divergence */
@@ -588,7 +590,7 @@ static int cmd_response(const opts *o, const cli_wing *w, cli_model *m)
     memset(&ic, 0, sizeof ic);
     if (kind == 2) {
         aeroel_modes md;
-        if ((s = aeroel_modes_compute(st, &md)) != AEROEL_OK) return analysis_error(w, "the modes", s);
+        if ((s = aeroel_modes_compute(st, &md)) != AEROEL_OK) return analysis_error(w, "the modes", s, NULL);
         ic.kind = AEROEL_IC_MODE;
         ic.mode = mode - 1;
         ic.amplitude = md.type[mode - 1] == AEROEL_MODE_TORSION ? 0.01 : 0.01 * st->length;
@@ -631,7 +633,7 @@ static int cmd_response(const opts *o, const cli_wing *w, cli_model *m)
         if (s == AEROEL_ERR_NONFINITE && res.nsamples > 0) s = AEROEL_OK;
     }
     aeroel_aeroelastic_free(&ae);
-    if (s != AEROEL_OK) { free(buf); return analysis_error(w, "the response", s); }
+    if (s != AEROEL_OK) { free(buf); return analysis_error(w, "the response", s, &ae.error); }
     printf("t,tip_bending,tip_twist\n");
     for (k = 0; k < res.nsamples; k++)
         printf("%.6g,%.6g,%.6g\n", out.time[k], out.values[(size_t)k * AEROEL_RESPONSE_NVAL + AEROEL_OUT_V0],

@@ -477,6 +477,28 @@ CLI_FN int cli_compressible_available(void)
     return aeroel_indicial_fit(0.5, &fit) == AEROEL_OK;
 }
 
+/* The wing-file key of a library input name (aeroel_error.input), or dflt. */
+static int cli_key_of_input(const char *input, int dflt)
+{
+    static const struct { const char *suffix; int key; } map[] = {
+        {"beam.EI", K_EI}, {"beam.GJ", K_GJ}, {"beam.mass", K_MASS}, {"beam.I_alpha", K_IALPHA},
+        {"beam.x_alpha", K_XALPHA}, {"beam.semichord", K_SEMICHORD}, {"beam.GA", K_GA},
+        {"beam.EGamma", K_EGAMMA}, {"beam.I_rot", K_IROT}, {"beam.I_warp", K_IWARP},
+        {"mat.E1", K_E1}, {"mat.E2", K_E2}, {"mat.G12", K_G12}, {"mat.G13", K_G13},
+        {"mat.G23", K_G23}, {"mat.nu12", K_NU12}, {"mat.density", K_MDENS},
+        {".thickness", K_THICK}, {".angle_deg", K_PLIES}, {"box.width", K_WIDTH},
+        {"box.depth", K_DEPTH}, {"wing.semichord", K_SEMICHORD}, {"wing.a", K_A},
+        {"wing.sweep_deg", K_SWEEP}, {"wing.model", K_AERO}, {"wing.lift_slope", K_SLOPE},
+        {"wing.lag_functions", K_MODES}, {"length", K_LENGTH}, {"density", K_FDENS},
+        {"speed_of_sound", K_SOUND}};
+    size_t i, n = strlen(input);
+    for (i = 0; i < sizeof map / sizeof map[0]; i++) {
+        size_t m = strlen(map[i].suffix);
+        if (n >= m && strcmp(input + n - m, map[i].suffix) == 0) return map[i].key;
+    }
+    return dflt;
+}
+
 /* Build the section, structure and wing. aero_override < 0 keeps the file's
  * model. The structure must be freed with cli_model_free(). */
 CLI_FN int cli_build(const cli_wing *w, int aero_override, cli_model *m)
@@ -510,6 +532,7 @@ CLI_FN int cli_build(const cli_wing *w, int aero_override, cli_model *m)
         p.I_rot = cli_get(w, K_IROT, 0.0);
         p.I_warp = cli_get(w, K_IWARP, 0.0);
         if ((s = aeroel_beam_section(&p, &m->sec)) != AEROEL_OK) {
+            aeroel_error err;
             int key = p.x_alpha != 0.0 ? K_XALPHA : K_IALPHA;
             double need = p.mass * (p.x_alpha * p.semichord) * (p.x_alpha * p.semichord);
             if (s == AEROEL_ERR_VALUE && p.x_alpha != 0.0 && p.semichord > 0.0 && p.I_alpha > 0.0 && p.mass > 0.0 &&
@@ -518,8 +541,10 @@ CLI_FN int cli_build(const cli_wing *w, int aero_override, cli_model *m)
                                  "Ialpha = %g kg m^2/m must exceed mass * (xalpha * semichord)^2 = %g: the "
                                  "inertia about the reference axis includes the CG offset's share",
                                  p.I_alpha, need);
+            aeroel_check_beam(&p, &err);
+            key = cli_key_of_input(err.input, key);
             return cli_error(w->file, w->line[key] ? w->line[key] : w->sec_line[CLI_S_BEAM], cli_keys[key].name,
-                             "the beam section is rejected: %s", aeroel_strerror(s));
+                             "the beam section is rejected: %s", err.message);
         }
     } else {
         aeroel_material mat;
@@ -532,12 +557,19 @@ CLI_FN int cli_build(const cli_wing *w, int aero_override, cli_model *m)
         if (s == AEROEL_OK) s = aeroel_box_section(&box, NULL, &m->sec);
         if (s != AEROEL_OK) {
             int key = (s == AEROEL_ERR_PLY) ? K_NU12 : (s == AEROEL_ERR_GEOMETRY) ? K_THICK : K_PLIES;
+            aeroel_error err;
+            const char *why = aeroel_strerror(s);
+            if (aeroel_check_box(&box, NULL, &err) == s) {   /* a box that was built */
+                key = cli_key_of_input(err.input, key);
+                why = err.message;
+            }
             return cli_error(w->file, w->line[key] ? w->line[key] : w->sec_line[CLI_S_BOX], cli_keys[key].name,
-                             "the box section is rejected: %s", aeroel_strerror(s));
+                             "the box section is rejected: %s", why);
         }
     }
-    if ((s = aeroel_structure_init(&m->st, &m->sec, m->length, m->nfun)) != AEROEL_OK)
-        return cli_error(w->file, w->line[K_LENGTH], "length", "the structure is rejected: %s", aeroel_strerror(s));
+    if (aeroel_structure_init(&m->st, &m->sec, m->length, m->nfun) != AEROEL_OK)
+        return cli_error(w->file, w->line[K_LENGTH], "length", "the structure is rejected: %s",
+                         m->st.error.message);
     return 0;
 }
 
@@ -560,8 +592,11 @@ CLI_FN int cli_aero_init(const cli_wing *w, cli_model *m, aeroel_aeroelastic *ae
         return cli_error(w->file, w->line[K_AERO] ? w->line[K_AERO] : (w->sec_line[CLI_S_MODEL] ? w->sec_line[CLI_S_MODEL] : 1),
                          "aero", "compressible: not available in this build (the compressible indicial "
                          "functions have not landed; use aero = incompressible or --aero incompressible)");
-    return cli_error(w->file, w->line[K_SEMICHORD] ? w->line[K_SEMICHORD] : 1, "semichord",
-                     "the aerodynamic model is rejected: %s", aeroel_strerror(s));
+    {
+        int key = cli_key_of_input(ae->error.input, K_SEMICHORD);
+        return cli_error(w->file, w->line[key] ? w->line[key] : 1, cli_keys[key].name,
+                         "the aerodynamic model is rejected: %s", ae->error.message);
+    }
 }
 
 /* ------------------------------------------------------------------ SVG --- */

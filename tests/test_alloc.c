@@ -28,6 +28,15 @@ static void test_free(void *p)
 #include "../aeroel.h"
 #include "test.h"
 
+/* failures of an object's call whose record (st.error, ae.error) did not say
+ * "out of memory" with the status */
+static long unrecorded;
+static void record_check(const aeroel_error *e, int s)
+{
+    if (s == AEROEL_OK) return;
+    if (e->status != s || !strstr(e->message, "out of memory") || e->message[0] != 'a') unrecorded++;
+}
+
 /* structure, modes, state space, stability boundary (with the coalescence
  * tracking), V-g, divergence and a short response of the Goland wing */
 static int analysis(void)
@@ -50,13 +59,21 @@ static int analysis(void)
     p.EI = 9.77e6; p.GJ = 0.987e6; p.mass = 35.71; p.I_alpha = 8.64; p.semichord = 0.9144; p.x_alpha = 0.2;
     w.semichord = 0.9144; w.a = -0.34;
     if ((s = aeroel_beam_section(&p, &sec)) != AEROEL_OK) return s;
-    if ((s = aeroel_structure_init(&st, &sec, 6.096, 4)) != AEROEL_OK) return s;
+    if ((s = aeroel_structure_init(&st, &sec, 6.096, 4)) != AEROEL_OK) {
+        record_check(&st.error, s);
+        return s;
+    }
     if ((s = aeroel_modes_compute(&st, &md)) != AEROEL_OK) { aeroel_structure_free(&st); return s; }
     aeroel_modes_free(&md);
-    if ((s = aeroel_aeroelastic_init(&ae, &st, &w)) != AEROEL_OK) { aeroel_structure_free(&st); return s; }
+    if ((s = aeroel_aeroelastic_init(&ae, &st, &w)) != AEROEL_OK) {
+        record_check(&ae.error, s);
+        aeroel_structure_free(&st);
+        return s;
+    }
     s = aeroel_stability(&ae, 1.225, 340.0, NULL, &r);
-    if (!s) s = aeroel_vg(&ae, 1.225, 340.0, 3, mach, 2, sg, om);
-    if (!s) s = aeroel_divergence(&ae, 1.225, 340.0, &Md, &Ud);
+    record_check(&ae.error, s);
+    if (!s) { s = aeroel_vg(&ae, 1.225, 340.0, 3, mach, 2, sg, om); record_check(&ae.error, s); }
+    if (!s) { s = aeroel_divergence(&ae, 1.225, 340.0, &Md, &Ud); record_check(&ae.error, s); }
     if (!s) {
         memset(&ro, 0, sizeof ro);
         memset(&out, 0, sizeof out);
@@ -64,6 +81,7 @@ static int analysis(void)
         out.nstation = 1; out.z = &z; out.capacity = 64; out.time = t; out.values = vals;
         f.density = 1.225; f.speed_of_sound = 340.0; f.mach = 0.3;
         s = aeroel_response(&ae, &f, NULL, &ro, &out, &res);
+        record_check(&ae.error, s);
     }
     aeroel_aeroelastic_free(&ae);
     aeroel_structure_free(&st);
@@ -91,5 +109,7 @@ void test_alloc(void)
     alloc_fail_at = -1;
     CHECK(bad == 0, "a failure at each of the %ld allocations returns AEROEL_ERR_NOMEM (%ld did not)", n, bad);
     CHECK(crashes == 0, "and frees everything it had (%ld leaked)", crashes);
+    CHECK(unrecorded == 0, "st.error / ae.error say 'aeroel_...: out of memory' (%ld did not)",
+          unrecorded);
     printf("   %ld allocations in a full analysis; each one failed in turn: all NOMEM, no leak\n", n);
 }

@@ -3,7 +3,8 @@
  * section, structure, modes, aeroelastic model, state matrix and its
  * eigenvalues, strip loads, lift slope, indicial fit, Possio, static
  * divergence and the stability search at small n. Every call must return
- * an error status or finite numbers. */
+ * an error status or finite numbers, and the error record (st.error,
+ * ae.error, aeroel_check_*) must agree with the status. */
 #define AEROEL_IMPLEMENTATION
 #include "../../aeroel.h"
 #include "fuzz.h"
@@ -15,9 +16,21 @@ static void check_section(const aeroel_section *s)
     FUZZ_REQUIRE(fuzz_all_finite(v, 11), "section: OK with Inf/NaN");
 }
 
+/* the object's record of a call: cleared on success, the status and a
+ * message on failure */
+static void record(const aeroel_error *e, int s, const char *what)
+{
+    if (s == AEROEL_OK)
+        FUZZ_REQUIRE(e->status == 0 && e->message[0] == '\0', "%s: OK but error '%s'", what, e->message);
+    else
+        FUZZ_REQUIRE(e->status == s && e->message[0] != '\0', "%s: status %d, record %d '%s'", what, s,
+                     e->status, e->message);
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     fuzz_in in = {data, size, 0};
+    aeroel_error err;
     aeroel_section sec;
     aeroel_structure st;
     aeroel_modes md;
@@ -40,7 +53,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         s = aeroel_box_layup(&box, fuzz_num(&in, 0.757), fuzz_num(&in, 0.1), fuzz_num(&in, 0.03),
                              lay == 2 ? 7 : lay, &m, np, ang);
         if (s != AEROEL_OK) return 0;
-        if ((s = aeroel_box_section(&box, NULL, &sec)) != AEROEL_OK) return 0;
+        s = aeroel_box_section(&box, NULL, &sec);
+        FUZZ_REQUIRE(aeroel_check_box(&box, NULL, &err) == s, "check_box %d != box_section %d", err.status, s);
+        record(&err, s, "check_box");
+        if (s != AEROEL_OK) return 0;
     } else {                    /* an equivalent beam */
         aeroel_beam_props p;
         memset(&p, 0, sizeof p);
@@ -48,12 +64,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         p.I_alpha = fuzz_num(&in, 8.64); p.x_alpha = fuzz_num(&in, 0.2); p.semichord = fuzz_num(&in, 0.9144);
         if (fuzz_byte(&in) & 1) { p.GA = fuzz_num(&in, 1e8); p.I_rot = fuzz_num(&in, 0.1); }
         if (fuzz_byte(&in) & 1) { p.EGamma = fuzz_num(&in, 1e3); p.I_warp = fuzz_num(&in, 0.01); }
-        if ((s = aeroel_beam_section(&p, &sec)) != AEROEL_OK) return 0;
+        s = aeroel_beam_section(&p, &sec);
+        FUZZ_REQUIRE(aeroel_check_beam(&p, &err) == s, "check_beam %d != beam_section %d", err.status, s);
+        record(&err, s, "check_beam");
+        if (s != AEROEL_OK) return 0;
     }
     check_section(&sec);
     length = fuzz_num(&in, 6.0);
     n = 1 + (int)(fuzz_byte(&in) % 4);
-    if ((s = aeroel_structure_init(&st, &sec, length, n)) != AEROEL_OK) return 0;
+    s = aeroel_structure_init(&st, &sec, length, n);
+    record(&st.error, s, "structure_init");
+    if (s != AEROEL_OK) return 0;
     FUZZ_REQUIRE(fuzz_all_finite(st.M, (size_t)st.ndof * st.ndof) && fuzz_all_finite(st.K, (size_t)st.ndof * st.ndof),
                  "structure_init: OK with Inf/NaN in M or K");
     if (aeroel_modes_compute(&st, &md) == AEROEL_OK) {
@@ -84,10 +105,18 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         if ((fuzz_byte(&in) & 7) == 0 && aeroel_possio(fl.mach, fuzz_num(&in, 0.5), wg.a, 0, F) == AEROEL_OK)
             FUZZ_REQUIRE(fuzz_all_finite(F, 8), "possio: OK with Inf/NaN");
     }
-    if (aeroel_aeroelastic_init(&ae, &st, &wg) == AEROEL_OK) {
+    s = aeroel_aeroelastic_init(&ae, &st, &wg);
+    record(&ae.error, s, "aeroelastic_init");
+    FUZZ_REQUIRE(aeroel_check_wing(&wg, &err) == AEROEL_OK || s == err.status,
+                 "check_wing %d but aeroelastic_init %d", err.status, s);
+    if (s == AEROEL_OK) {
         int ns = ae.nstate;
         double *A = (double *)malloc(sizeof(double) * ((size_t)ns * ns + 2 * (size_t)ns));
-        if (A && aeroel_state_matrix(&ae, &fl, A, ns) == AEROEL_OK) {
+        if (A) {
+            s = aeroel_state_matrix(&ae, &fl, A, ns);
+            record(&ae.error, s, "state_matrix");
+        }
+        if (A && s == AEROEL_OK) {
             FUZZ_REQUIRE(fuzz_all_finite(A, (size_t)ns * ns), "state_matrix: OK with Inf/NaN");
             if (aeroel_eigvals(ns, A, ns, A + (size_t)ns * ns, A + (size_t)ns * ns + ns) == AEROEL_OK)
                 FUZZ_REQUIRE(fuzz_all_finite(A + (size_t)ns * ns, 2 * (size_t)ns), "eigvals of A");
@@ -95,7 +124,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         free(A);
         {
             double mach, speed;
-            if (aeroel_divergence(&ae, fl.density, fl.speed_of_sound, &mach, &speed) == AEROEL_OK)
+            s = aeroel_divergence(&ae, fl.density, fl.speed_of_sound, &mach, &speed);
+            record(&ae.error, s, "divergence");
+            if (s == AEROEL_OK)
                 FUZZ_REQUIRE((isfinite(speed) && speed > 0.0 && isfinite(mach)) || (speed == INFINITY && mach == INFINITY),
                              "divergence: OK with speed %g, mach %g", speed, mach);
         }
@@ -108,7 +139,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             o.mach_to = (fuzz_byte(&in) & 1) ? fuzz_num(&in, 0.6) : 0.0;
             o.step = steps[fuzz_byte(&in) % 6];
             o.skip_coalescence = (int)(fuzz_byte(&in) & 1);
-            if (aeroel_stability(&ae, fl.density, fl.speed_of_sound, &o, &r) == AEROEL_OK && r.type != AEROEL_STABLE)
+            s = aeroel_stability(&ae, fl.density, fl.speed_of_sound, &o, &r);
+            record(&ae.error, s, "stability");
+            if (s == AEROEL_OK && r.type != AEROEL_STABLE)
                 FUZZ_REQUIRE(isfinite(r.mach) && isfinite(r.speed) && isfinite(r.frequency),
                              "stability: OK with Inf/NaN (M %g, U %g, w %g)", r.mach, r.speed, r.frequency);
         }
