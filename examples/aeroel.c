@@ -21,33 +21,39 @@ static void help_file(FILE *f)
         "WING FILE (INI, SI units; '#' or ';' start a comment; keys and choices are\n"
         "case-insensitive; every key not marked optional is required):\n"
         "  [wing]      length     m, along the reference axis\n"
-        "              semichord  m, normal to the reference axis (optional with aero = none)\n"
+        "              semichord  m, normal to the reference axis\n"
+        "                         (optional with aero = none)\n"
         "              a          reference axis, semichords aft of mid-chord, -1 < a < 1\n"
         "                         (optional with aero = none)\n"
         "              sweep      deg, positive aft (optional, default 0)\n"
         "  [beam]      EI, GJ     N m^2\n"
         "              mass       kg/m\n"
         "              Ialpha     kg m^2/m, about the reference axis\n"
-        "              xalpha     CG aft of the reference axis, semichords (optional, default 0)\n"
+        "              xalpha     CG aft of the reference axis, semichords\n"
+        "                         (optional, default 0)\n"
         "              GA         N, transverse shear (optional; default shear-rigid;\n"
         "                         needs Irot, kg m, rotary inertia)\n"
-        "              EGamma     N m^4, warping stiffness (optional; default free warping;\n"
-        "                         optional Iwarp, kg m^3)\n"
+        "              EGamma     N m^4, warping stiffness (optional; default free\n"
+        "                         warping; optional Iwarp, kg m^3)\n"
         "  [box]       width, depth  m, mid-line 2w and 2d\n"
         "              thickness  m, total wall\n"
         "              layup      CAS | CUS (optional, default CAS, as the paper)\n"
-        "              plies      angles in deg, outside in, equal thickness (e.g. 45 or 30, -30)\n"
+        "              plies      angles in deg, outside in, equal thickness\n"
+        "                         (e.g. 45 or 30, -30)\n"
         "  [material]  E1, E2, G12, G13, G23  Pa\n"
         "              nu12       major Poisson ratio, 0 <= nu12 < 1\n"
         "              density    kg/m^3\n"
         "  [flow]      density          kg/m^3 (optional, default 1.225, sea-level air)\n"
         "              speed_of_sound   m/s    (optional, default 340, as the paper)\n"
         "  [model]     aero       compressible | incompressible | none\n"
-        "                         (optional, default compressible: the paper's indicial functions)\n"
+        "                         (optional, default compressible: the paper's\n"
+        "                         indicial functions)\n"
         "              lift_slope diederich | 2d (optional, default diederich, Eq. 15-16)\n"
-        "              modes      Galerkin functions per field, 1..64 (optional, default 12)\n"
+        "              modes      Galerkin functions per field, 1..64\n"
+        "                         (optional, default 12)\n"
         "              normalisation  consistent | printed (optional, default consistent)\n"
-        "              indicial_mach  normal | freestream (optional, default normal: M cos(sweep))\n"
+        "              indicial_mach  normal | freestream\n"
+        "                         (optional, default normal: M cos(sweep))\n"
         "A wing has exactly one of [beam] or [box] (+ [material]); [flow] and [model] are\n"
         "optional. The flight path is the Mach number at the [flow] density and speed of\n"
         "sound (speed = M a); with aero = incompressible M only scales the speed.\n",
@@ -61,18 +67,26 @@ static void help_main(FILE *f)
             "       %s COMMAND --help\n"
             "Aeroelasticity of composite thin-walled wings (aeroel %d.%d.%d; Sina, Farsadi &\n"
             "Haddadpour, J. Vib. Acoust. 135 (2013)).\n\n"
-            "commands:\n"
-            "  modes FILE [--count K]            natural modes: mode,omega_rad_s,freq_hz,type\n"
+            "commands (COMMAND --help for each):\n"
+            "  modes FILE [--count K] [--shapes CSV]\n"
+            "        natural modes: mode,omega_rad_s,freq_hz,type\n"
+            "  section FILE [--mach M]\n"
+            "        the section: walls' K_ij, a33..a77, b1..b18, aspect ratio, lift slope\n"
             "  flutter FILE [--from M0] [--to M1] [--step DM] [--method state|pk]\n"
-            "               [--shape CSV]        first instability: type, mach, speed, mode\n"
-            "  divergence FILE                   static divergence: speed, mach\n"
+            "               [--shape CSV]\n"
+            "        first instability: type, mach, speed, frequency, mode and its meaning\n"
+            "  divergence FILE\n"
+            "        static divergence: speed, mach, dynamic pressure\n"
             "  vg FILE [--from M0] [--to M1] [--steps N] [--modes K] [--svg PATH]\n"
-            "                                    mach,speed,mode,sigma,omega_rad_s,zeta\n"
-            "  response FILE --mach M --time T [--dt DT] [--init twist|bending|mode:K] [--svg PATH]\n"
-            "                                    t,tip_bending,tip_twist (m, rad)\n\n"
+            "          [--csv FILE | -o FILE]\n"
+            "        V-g summary; the CSV mach,speed,mode,sigma,omega_rad_s,zeta to FILE\n"
+            "  response FILE --mach M --time T [--dt DT] [--init twist|bending|mode:K]\n"
+            "                [--svg PATH] [--csv FILE | -o FILE]\n"
+            "        response summary; the CSV t,tip_bending,tip_twist (m, rad) to FILE\n\n"
             "options for every command:\n"
             "  --aero compressible|incompressible|none   override [model] aero\n"
-            "  --help                                    this text\n\n"
+            "  --help                                    this text\n"
+            "  --version                                 the version (alone)\n\n"
             "exit status: 0 success, 1 error in the wing file or the analysis (one line\n"
             "on stderr: FILE:LINE: key 'NAME': message), 2 usage error.\n\n",
             prog, prog, AEROEL_VERSION_MAJOR, AEROEL_VERSION_MINOR, AEROEL_VERSION_PATCH);
@@ -87,8 +101,17 @@ static void help_command(const char *cmd)
                "  mode,omega_rad_s,freq_hz,type\n"
                "type is the strain-energy share that dominates: bending, torsion or shear.\n"
                "--count K: number of modes (default 10, at most the degrees of freedom).\n"
+               "--shapes CSV: the shapes of those modes, mode,z_m,v0,thetax,phi (m, rad) at 41\n"
+               "  stations, normalised to unit generalised mass, largest tip value positive.\n"
                "Look for: the first bending and torsion frequencies; with a CAS box the\n"
                "bending-twist coupling a37 mixes them.\n", prog);
+    else if (!strcmp(cmd, "section"))
+        printf("usage: %s section FILE [--mach M] [--aero MODEL]\n"
+               "Every intermediate quantity of the section, as key = value lines: for a box\n"
+               "each wall's reduced stiffness K11..K55 (Librescu's K_ij), then the beam\n"
+               "stiffness a33..a77, the mass terms b1..b18, the inertia the equations use,\n"
+               "the enclosed area, and the aspect ratio L / (2 b) and lift-curve slope per\n"
+               "radian at Mach number M (default 0).\n", prog);
     else if (!strcmp(cmd, "flutter"))
         printf("usage: %s flutter FILE [--from M0] [--to M1] [--step DM] [--method state|pk]\n"
                "                [--shape CSV] [--aero MODEL]\n"
@@ -100,8 +123,10 @@ static void help_command(const char *cmd)
                "  mach, speed (m/s), frequency (rad/s), frequency_hz, mode\n"
                "  (mode: BD/TD bending/torsion dominant with frequency coalescence, PB/PT\n"
                "  without, DB/DT bending/torsion divergence, - none), then density,\n"
-               "  speed_of_sound and aero. With no instability in range: type = none and\n"
-               "  mach = speed = inf. With aero = none the structure alone cannot flutter:\n"
+               "  speed_of_sound and aero; reduced_frequency = omega b / U_n, dynamic_pressure\n"
+               "  (Pa), energy_bending/torsion/shear (strain-energy shares of the mode) and\n"
+               "  meaning (the mode code in words). With no instability in range: type = none\n"
+               "  and mach = speed = inf. With aero = none the structure alone cannot flutter:\n"
                "  type = none and a note line.\n"
                "  branch = K of N: the natural mode that dominates the unstable eigenvector;\n"
                "  resolved = no when K is in the upper half of the N discrete modes, which\n"
@@ -121,10 +146,14 @@ static void help_command(const char *cmd)
                "of sound. Prints speed = (m/s), mach =, dynamic_pressure = (Pa, normal to the\n"
                "reference axis); inf when the wing cannot diverge (e.g. wash-out).\n", prog);
     else if (!strcmp(cmd, "vg"))
-        printf("usage: %s vg FILE [--from M0] [--to M1] [--steps N] [--modes K] [--svg PATH] [--aero MODEL]\n"
+        printf("usage: %s vg FILE [--from M0] [--to M1] [--steps N] [--modes K] [--svg PATH]\n"
+               "               [--csv FILE | -o FILE] [--aero MODEL]\n"
                "For N Mach numbers from M0 to M1 (defaults 0.05, 0.9, 18; --from = --to with\n"
                "--steps 1 gives one), the K lowest aeroelastic modes (default 6) tracked by\n"
-               "eigenvector correlation, as CSV\n"
+               "eigenvector correlation. Prints a summary: each branch named by its natural\n"
+               "mode (B1, T1, B2 ... by strain energy), where its damping first crosses zero\n"
+               "(interpolated between the points), the divergence root. --csv FILE (- for\n"
+               "stdout, which then gets the CSV only) writes the data:\n"
                "  mach,speed,mode,sigma,omega_rad_s,zeta\n"
                "sigma, omega: real (1/s) and imaginary (rad/s) parts of the eigenvalue;\n"
                "zeta = -sigma/|lambda|. --svg writes the V-g and V-omega diagrams.\n"
@@ -135,10 +164,13 @@ static void help_command(const char *cmd)
                "Look for: the mode whose zeta crosses zero (flutter), and whether its\n"
                "frequency approaches another mode's (coalescence).\n", prog);
     else if (!strcmp(cmd, "response"))
-        printf("usage: %s response FILE --mach M --time T [--dt DT] [--init twist|bending|mode:K]\n"
-               "                [--svg PATH] [--aero MODEL]\n"
+        printf("usage: %s response FILE --mach M --time T [--dt DT]\n"
+               "                [--init twist|bending|mode:K] [--svg PATH]\n"
+               "                [--csv FILE | -o FILE] [--aero MODEL]\n"
                "Integrates X_t = A X (the aeroelastic state space, lag states included) by\n"
-               "classical RK4 from t = 0 to T at Mach M, and prints CSV t,tip_bending,tip_twist\n"
+               "classical RK4 from t = 0 to T at Mach M, and prints a summary: the peaks and\n"
+               "whether the tip motion grows or decays (envelope over the first and last\n"
+               "fifth, mean rate). --csv FILE (- for stdout) writes t,tip_bending,tip_twist\n"
                "(m, rad). Start (released from rest, lag states zero):\n"
                "  twist   (default) static shape under a tip torque, tip twist 0.01 rad\n"
                "  bending static shape under a tip force, tip deflection 1 %% of the length\n"
@@ -163,7 +195,7 @@ static int usage(const char *fmt, const char *arg)
 
 /* ------------------------------------------------------------ options --- */
 typedef struct opts {
-    const char *cmd, *file, *svg, *init, *shape;
+    const char *cmd, *file, *svg, *init, *shape, *shapes, *csv;
     int aero;                           /* -1 = the file's */
     int pk;                             /* flutter --method pk */
     double from, to, step, mach, time, dt;
@@ -205,12 +237,22 @@ static int parse_opts(int argc, char **argv, opts *o)
         help_main(stdout);
         exit(0);
     }
+    if (!strcmp(o->cmd, "--version") || !strcmp(o->cmd, "version")) {
+        printf("aeroel %d.%d.%d\n", AEROEL_VERSION_MAJOR, AEROEL_VERSION_MINOR, AEROEL_VERSION_PATCH);
+        exit(0);
+    }
     if (strcmp(o->cmd, "modes") != 0 && strcmp(o->cmd, "flutter") != 0 && strcmp(o->cmd, "divergence") != 0 &&
-        strcmp(o->cmd, "vg") != 0 && strcmp(o->cmd, "response") != 0)
+        strcmp(o->cmd, "vg") != 0 && strcmp(o->cmd, "response") != 0 && strcmp(o->cmd, "section") != 0)
         return usage("unknown command '%s'", o->cmd);
     for (i = 2; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (!strcmp(a, "--help") || !strcmp(a, "-h")) { help_command(o->cmd); exit(0); }
+        if (!strcmp(a, "-o")) {     /* the short form of --csv */
+            if (!v || !*v) return usage("%s needs a path (- for stdout)", a);
+            o->csv = v;
+            i++;
+            continue;
+        }
         if (a[0] == '-' && a[1] == '-') {
             r = 0;
             if (!strcmp(a, "--aero")) {
@@ -237,6 +279,8 @@ static int parse_opts(int argc, char **argv, opts *o)
             else if (!strcmp(a, "--svg")) { if (!v || !*v) return usage("%s needs a path", a); o->svg = v; }
             else if (!strcmp(a, "--init")) { if (!v) return usage("%s needs a value", a); o->init = v; }
             else if (!strcmp(a, "--shape")) { if (!v || !*v) return usage("%s needs a path", a); o->shape = v; }
+            else if (!strcmp(a, "--shapes")) { if (!v || !*v) return usage("%s needs a path", a); o->shapes = v; }
+            else if (!strcmp(a, "--csv")) { if (!v || !*v) return usage("%s needs a path (- for stdout)", a); o->csv = v; }
             else return usage("unknown option '%s'", a);
             if (r) return r;
             i++;
@@ -253,10 +297,14 @@ static int parse_opts(int argc, char **argv, opts *o)
         if (o->has_step && !isfl) return usage("--step does not apply to '%s' (vg takes --steps)", o->cmd);
         if ((o->has_steps || o->has_modes) && !isvg) return usage("--steps/--modes do not apply to '%s'", o->cmd);
         if (o->svg && !isvg && !isre) return usage("--svg does not apply to '%s'", o->cmd);
-        if ((o->has_mach || o->has_time || o->has_dt || o->init) && !isre)
-            return usage("--mach/--time/--dt/--init do not apply to '%s'", o->cmd);
+        if (o->csv && !isvg && !isre) return usage("--csv does not apply to '%s'", o->cmd);
+        if ((o->has_time || o->has_dt || o->init) && !isre)
+            return usage("--time/--dt/--init do not apply to '%s'", o->cmd);
+        if (o->has_mach && !isre && strcmp(o->cmd, "section") != 0)
+            return usage("--mach does not apply to '%s'", o->cmd);
         if (o->has_count && strcmp(o->cmd, "modes") != 0) return usage("--count does not apply to '%s'", o->cmd);
         if (o->shape && !isfl) return usage("--shape does not apply to '%s'", o->cmd);
+        if (o->shapes && strcmp(o->cmd, "modes") != 0) return usage("--shapes does not apply to '%s'", o->cmd);
     }
     return 0;
 }
@@ -292,6 +340,37 @@ static int analysis_error(const cli_wing *w, const char *what, int s, const aero
 }
 
 /* ------------------------------------------------------------ modes --- */
+/* modes --shapes: the first n mode shapes at 41 stations, long format
+ * mode,z_m,v0,thetax,phi (the library's normalisation: q^T M q = 1, largest
+ * tip value positive); 1 after a message */
+static int write_mode_shapes(const char *path, const cli_model *m, const aeroel_modes *md, int n)
+{
+    FILE *f = fopen(path, "w");
+    double *q, y[7];
+    int k, i, j, nd = md->ndof;
+    if (!f) {
+        fprintf(stderr, "%s: --shapes: cannot write '%s': %s\n", prog, cli_show(path), strerror(errno));
+        return 1;
+    }
+    q = (double *)malloc(sizeof(double) * (size_t)nd);
+    if (!q) { fclose(f); fprintf(stderr, "%s: out of memory\n", prog); return 1; }
+    fprintf(f, "mode,z_m,v0,thetax,phi\n");
+    for (k = 0; k < n; k++) {
+        for (j = 0; j < nd; j++) q[j] = md->shapes[(size_t)j * md->count + k];
+        for (i = 0; i <= 40; i++) {
+            double z = m->length * i / 40.0;
+            aeroel_structure_fields(&m->st, q, z, y);
+            fprintf(f, "%d,%.6g,%.9g,%.9g,%.9g\n", k + 1, z, y[0] + 0.0, y[2] + 0.0, y[3] + 0.0);
+        }
+    }
+    free(q);
+    if (fclose(f) != 0) {
+        fprintf(stderr, "%s: --shapes: error writing '%s'\n", prog, cli_show(path));
+        return 1;
+    }
+    return 0;
+}
+
 static int cmd_modes(const opts *o, const cli_wing *w, cli_model *m)
 {
     aeroel_modes md;
@@ -304,11 +383,31 @@ static int cmd_modes(const opts *o, const cli_wing *w, cli_model *m)
     for (k = 0; k < n; k++)
         printf("%d,%.6g,%.6g,%s\n", k + 1, md.omega[k], md.omega[k] / (2.0 * CLI_PI),
                aeroel_mode_name(md.type[k]));
+    if (o->shapes && write_mode_shapes(o->shapes, m, &md, n)) {
+        aeroel_modes_free(&md);
+        return 1;
+    }
     aeroel_modes_free(&md);
     return 0;
 }
 
 /* ---------------------------------------------------------- flutter --- */
+/* the instability code in words */
+static const char *mode_meaning(const char *code, int pk)
+{
+    if (!strcmp(code, "BD")) return "flutter, bending-dominant, two branches coalescing in frequency";
+    if (!strcmp(code, "TD")) return "flutter, torsion-dominant, two branches coalescing in frequency";
+    if (!strcmp(code, "PB"))
+        return pk ? "flutter, bending-dominant (p-k: coalescence not classified)"
+                  : "flutter, bending-dominant, one branch losing its damping (no coalescence)";
+    if (!strcmp(code, "PT"))
+        return pk ? "flutter, torsion-dominant (p-k: coalescence not classified)"
+                  : "flutter, torsion-dominant, one branch losing its damping (no coalescence)";
+    if (!strcmp(code, "DT")) return "static divergence driven by the twist";
+    if (!strcmp(code, "DB")) return "static divergence driven by the bending slope through sweep";
+    return "none";
+}
+
 /* flutter --shape: the critical mode along the span; -1000 after a message */
 static int write_shape(const char *path, aeroel_aeroelastic *ae, const cli_model *m, const aeroel_instability *r)
 {
@@ -402,12 +501,88 @@ static int cmd_flutter(const opts *o, const cli_wing *w, cli_model *m)
         printf("note = no instability for %g <= M <= %g\n", sr.mach_from, sr.mach_to);
         return 0;
     }
+    {   /* what the result means: k, dynamic pressure, energy shares, the code in words */
+        double un = r.speed * cos(m->wing.sweep_deg * CLI_PI / 180.0);
+        printf("reduced_frequency = %.6g\n", un > 0.0 ? r.frequency * m->wing.semichord / un : 0.0);
+        printf("dynamic_pressure = %.6g\n", 0.5 * m->density * r.speed * r.speed);
+        printf("energy_bending = %.4f\nenergy_torsion = %.4f\nenergy_shear = %.4f\n", r.share[0],
+               r.share[1], r.share[2]);
+        printf("meaning = %s\n", mode_meaning(r.code, o->pk));
+    }
     printf("branch = %d of %d\nresolved = %s\n", r.branch, m->st.ndof, r.resolved ? "yes" : "no");
     if (r.at_start)
         printf("note = unstable at the first Mach number searched (%g): check the input\n", sr.mach_from);
     if (!r.resolved)
         printf("note = the unstable mode is natural mode %d of %d, beyond what %d functions per field "
                "resolve: not a converged result, raise [model] modes\n", r.branch, m->st.ndof, m->nfun);
+    return 0;
+}
+
+/* ---------------------------------------------------------- section --- */
+/* every intermediate quantity of the section: the walls' reduced stiffness
+ * (box), the beam stiffness and mass terms, the aerodynamic aspect ratio
+ * and lift slope */
+/* "name = v", with round-off below 1e-12 of the quantity's scale printed as
+ * the 0 it is (a coupling that cancels around a symmetric contour) */
+static void print_value(const char *name, double v, double scale)
+{
+    if (fabs(v) <= 1e-12 * fabs(scale)) v = 0.0;
+    printf("%s = %.6g\n", name, v + 0.0);    /* + 0.0: no "-0" */
+}
+
+static int cmd_section(const opts *o, const cli_wing *w, cli_model *m)
+{
+    static const char *const wall[4] = {"top flange", "front web", "bottom flange", "rear web"};
+    static const char *const kname[10] = {"K11", "K12", "K14", "K15", "K22", "K24", "K25", "K44", "K45", "K55"};
+    static const int ki[10] = {0, 0, 0, 0, 1, 1, 1, 2, 2, 3}, kj[10] = {0, 1, 2, 3, 1, 2, 3, 2, 3, 3};
+    const aeroel_section *s = &m->sec;
+    int i, j, st;
+    printf("kind = %s\n", m->is_box ? "box" : "beam");
+    if (m->is_box) {
+        for (i = 0; i < 4; i++) {
+            aeroel_laminate lam;
+            double K[4][4];
+            if ((st = aeroel_laminate_build(m->box.nplies[i], m->box.plies[i], &lam)) != AEROEL_OK ||
+                (st = aeroel_wall_stiffness(&lam, AEROEL_HOOP_PAPER, K)) != AEROEL_OK)
+                return analysis_error(w, "the wall stiffness", st, NULL);
+            printf("# wall %d (%s): %d %s, %.6g m; K in N/m, N, N m (Librescu's K_ij)\n", i, wall[i],
+                   m->box.nplies[i], m->box.nplies[i] == 1 ? "ply" : "plies", lam.thickness);
+            for (j = 0; j < 10; j++) {
+                char name[16];
+                snprintf(name, sizeof name, "wall%d.%s", i, kname[j]);
+                print_value(name, K[ki[j]][kj[j]], sqrt(fabs(K[ki[j]][ki[j]] * K[kj[j]][kj[j]])));
+            }
+        }
+    }
+    printf("# stiffness (Eq. 28-31 and the Appendix)\n");
+    print_value("a33", s->a33, s->a33);
+    print_value("a37", s->a37, sqrt(s->a33 * s->a77));
+    print_value("a55", s->a55, s->a55);
+    print_value("a56", s->a56, sqrt(s->a55 * s->a66));
+    print_value("a66", s->a66, s->a66);
+    print_value("a77", s->a77, s->a77);
+    if (m->is_box)
+        printf("# mass terms of the Appendix\nb1 = %.6g\nb4 = %.6g\nb5 = %.6g\nb10 = %.6g\nb14 = %.6g\n"
+               "b15 = %.6g\nb18 = %.6g\n", s->b1, s->b4, s->b5, s->b10, s->b14, s->b15, s->b18);
+    printf("# inertia the equations use\nmass = %.6g\nI_rot = %.6g\nI_alpha = %.6g\nI_warp = %.6g\n",
+           s->mass, s->I_rot, s->I_alpha, s->I_warp);
+    print_value("S_alpha", s->S_alpha, sqrt(s->mass * s->I_alpha));
+    printf("shear_rigid = %s\n", s->shear_rigid ? "yes" : "no");
+    if (m->is_box)
+        printf("# box geometry\nenclosed_area = %.6g\nbeta = %.6g\npsi = %.6g\n", s->enclosed_area, s->beta,
+               s->psi);
+    if (m->wing.model != AEROEL_AERO_NONE) {
+        double mach = o->has_mach ? o->mach : 0.0, cla;
+        printf("# aerodynamics (strip theory normal to the reference axis)\n");
+        printf("aspect_ratio = %.6g\n", m->length / (2.0 * m->wing.semichord));
+        if (o->has_mach && (st = check_mach("--mach", mach, m->wing.model)) != 0) return st;
+        if ((st = aeroel_lift_slope(&m->wing, m->length, mach, &cla)) != AEROEL_OK)
+            return analysis_error(w, "the lift slope", st, NULL);
+        if (m->wing.model == AEROEL_AERO_INCOMPRESSIBLE) mach = 0.0;   /* the library takes M = 0 */
+        printf("lift_slope = %.6g\nlift_slope_mach = %.6g\nlift_slope_kind = %s%s\n", cla, mach,
+               m->wing.lift_slope == AEROEL_SLOPE_2D ? "2-D, 2 pi / beta" : "Diederich 3-D, Eq. 15-16",
+               m->wing.model == AEROEL_AERO_INCOMPRESSIBLE ? " (incompressible model: M = 0)" : "");
+    }
     return 0;
 }
 
@@ -479,8 +654,106 @@ static int write_vg_svg(const char *path, const char *title, int nm, int nk, con
     return 0;
 }
 
+/* --csv FILE / -o FILE: where the data go (NULL: nowhere, "-": stdout) */
+static int open_csv(const opts *o, FILE **f)
+{
+    *f = NULL;
+    if (!o->csv) return 0;
+    if (!strcmp(o->csv, "-")) { *f = stdout; return 0; }
+    if (!(*f = fopen(o->csv, "w"))) {
+        fprintf(stderr, "%s: --csv: cannot write '%s': %s\n", prog, cli_show(o->csv), strerror(errno));
+        return 1;
+    }
+    return 0;
+}
+
+static int close_csv(const opts *o, FILE *f)
+{
+    if (!f || f == stdout) return 0;
+    if (fclose(f) != 0) {
+        fprintf(stderr, "%s: --csv: error writing '%s'\n", prog, cli_show(o->csv));
+        return 1;
+    }
+    return 0;
+}
+
+/* where a sampled real part first turns from <= 0 to > 0: the Mach number by
+ * linear interpolation, and the sample index after it; -1 if never */
+static int first_crossing(int n, const double *mach, const double *re, int stride, double *mc)
+{
+    int i;
+    for (i = 0; i < n; i++) {
+        double r = re[(size_t)i * stride];
+        if (!(r > 0.0)) continue;
+        if (i == 0) { *mc = mach[0]; return 0; }
+        {
+            double r0 = re[(size_t)(i - 1) * stride];
+            if (!(r0 == r0)) { *mc = mach[i]; return i; }
+            *mc = mach[i - 1] + (mach[i] - mach[i - 1]) * (-r0) / (r - r0);
+            return i;
+        }
+    }
+    return -1;
+}
+
+/* the terminal's summary of a V-g run: each branch named by its natural
+ * mode's character (B1, T1, B2 ...), where its damping first crosses zero
+ * (interpolated between the points), and the divergence root */
+static void vg_summary(const opts *o, const cli_wing *w, const cli_model *m, int n, int nk,
+                       const double *mach, const double *spd, const double *sig, const double *om,
+                       const double *ds)
+{
+    aeroel_modes md;
+    int k, count[3] = {0, 0, 0}, have_md = aeroel_modes_compute(&m->st, &md) == AEROEL_OK;
+    int first = -1;
+    char firstname[16] = "";
+    double mfirst = INFINITY, mc;
+    printf("vg: %s, %s\n", cli_show(w->file), cli_aero_name(m->wing.model));
+    printf("  M %g .. %g (%.4g .. %.4g m/s), %d points, %d branches\n", mach[0], mach[n - 1], spd[0],
+           spd[n - 1], n, nk);
+    for (k = 0; k < nk; k++) {
+        char name[16] = "?";
+        int t = have_md ? md.type[k] : -1, i;
+        if (t >= 0 && t <= 2) snprintf(name, sizeof name, "%c%d", "BTS"[t], ++count[t]);
+        i = first_crossing(n, mach, sig + k, nk, &mc);
+        if (i < 0) {
+            double zmin = INFINITY, mz = 0.0;
+            int j;
+            for (j = 0; j < n; j++) {
+                double sg = sig[(size_t)j * nk + k], wv = om[(size_t)j * nk + k], mag = hypot(sg, wv);
+                if (mag > 0.0 && -sg / mag < zmin) { zmin = -sg / mag; mz = mach[j]; }
+            }
+            printf("  %-3s (mode %d, %.4g rad/s): stable, least damping zeta %.3g at M %g\n", name,
+                   k + 1, have_md ? md.omega[k] : om[k], zmin, mz);
+        } else if (i == 0) {
+            printf("  %-3s (mode %d): unstable at the first point, M %g: check the input\n", name, k + 1,
+                   mach[0]);
+            if (mc < mfirst) { mfirst = mc; first = k; memcpy(firstname, name, sizeof name); }
+        } else {
+            printf("  %-3s (mode %d, %.4g rad/s): flutter near M %.4g (%.4g m/s), %.4g rad/s\n", name,
+                   k + 1, have_md ? md.omega[k] : om[k], mc, mc * m->speed_of_sound,
+                   om[(size_t)i * nk + k]);
+            if (mc < mfirst) { mfirst = mc; first = k; memcpy(firstname, name, sizeof name); }
+        }
+    }
+    if (first_crossing(n, mach, ds, 1, &mc) >= 0) {
+        printf("  divergence root: crosses zero near M %.4g (%.4g m/s)\n", mc, mc * m->speed_of_sound);
+        if (mc < mfirst) { mfirst = mc; first = -2; }
+    } else {
+        printf("  divergence root: no crossing in this range\n");
+    }
+    if (first == -1) printf("  first instability: none in this range\n");
+    else if (first == -2) printf("  first instability: divergence near M %.4g\n", mfirst);
+    else printf("  first instability: flutter of %s near M %.4g\n", firstname, mfirst);
+    printf("  (interpolated between points; 'aeroel flutter' refines the boundary)\n");
+    if (o->csv) printf("  csv: %s\n", cli_show(o->csv));
+    else printf("  the data: --csv FILE (or -o FILE; - for stdout)\n");
+    if (have_md) aeroel_modes_free(&md);
+}
+
 static int cmd_vg(const opts *o, const cli_wing *w, cli_model *m)
 {
+    FILE *csv;
     aeroel_aeroelastic ae;
     double m0 = o->has_from ? o->from : 0.05, m1 = o->has_to ? o->to : 0.9, *mach, *sig, *om, *zeta, *spd;
     double *ds, *dw;
@@ -507,20 +780,24 @@ static int cmd_vg(const opts *o, const cli_wing *w, cli_model *m)
     if (s == AEROEL_OK) s = aeroel_vg_static(&ae, m->density, m->speed_of_sound, n, mach, ds, dw, NULL);
     aeroel_aeroelastic_free(&ae);
     if (s != AEROEL_OK) { free(mach); return analysis_error(w, "the V-g analysis", s, &ae.error); }
-    printf("mach,speed,mode,sigma,omega_rad_s,zeta\n");
+    if ((s = open_csv(o, &csv)) != 0) { free(mach); return s; }
+    if (csv) fprintf(csv, "mach,speed,mode,sigma,omega_rad_s,zeta\n");
     for (i = 0; i < n; i++) {
-        if (ds[i] == ds[i]) {   /* mode 0: the root that becomes divergence */
+        if (ds[i] == ds[i] && csv) {   /* mode 0: the root that becomes divergence */
             double mag = hypot(ds[i], dw[i]);
-            printf("%.6g,%.6g,0,%.6g,%.6g,%.6g\n", mach[i], spd[i], ds[i], dw[i], mag > 0.0 ? -ds[i] / mag : 0.0);
+            fprintf(csv, "%.6g,%.6g,0,%.6g,%.6g,%.6g\n", mach[i], spd[i], ds[i], dw[i],
+                    mag > 0.0 ? -ds[i] / mag : 0.0);
         }
         for (k = 0; k < nk; k++) {
             double sg = sig[(size_t)i * nk + k], wv = om[(size_t)i * nk + k], mag = sqrt(sg * sg + wv * wv);
             double z = mag > 0.0 ? -sg / mag : 0.0;
             if (!(sg == sg)) z = NAN;
             zeta[(size_t)i * nk + k] = z;
-            printf("%.6g,%.6g,%d,%.6g,%.6g,%.6g\n", mach[i], spd[i], k + 1, sg, wv, z);
+            if (csv) fprintf(csv, "%.6g,%.6g,%d,%.6g,%.6g,%.6g\n", mach[i], spd[i], k + 1, sg, wv, z);
         }
     }
+    if ((s = close_csv(o, csv)) != 0) { free(mach); return s; }
+    if (!o->csv || strcmp(o->csv, "-") != 0) vg_summary(o, w, m, n, nk, mach, spd, sig, om, ds);
     if (o->svg) {
         char title[160];
         snprintf(title, sizeof title, "V-g: %.100s (%s)", w->file, cli_aero_name(m->wing.model));
@@ -543,6 +820,7 @@ int main(int argc, char **argv)
     if (cli_load(&w, o.file, o.aero)) return 1;
     if (cli_build(&w, o.aero, &m)) return 1;
     if (!strcmp(o.cmd, "modes")) r = cmd_modes(&o, &w, &m);
+    else if (!strcmp(o.cmd, "section")) r = cmd_section(&o, &w, &m);
     else if (!strcmp(o.cmd, "flutter")) r = cmd_flutter(&o, &w, &m);
     else if (!strcmp(o.cmd, "divergence")) r = cmd_divergence(&o, &w, &m);
     else if (!strcmp(o.cmd, "vg")) r = cmd_vg(&o, &w, &m);
@@ -553,6 +831,52 @@ int main(int argc, char **argv)
         r = 1;
     }
     return r;
+}
+
+/* the peak of |channel| and its time */
+static double peak_of(int n, const double *t, const double *v, int ch, double *tp)
+{
+    double p = 0.0;
+    int k;
+    *tp = t[0];
+    for (k = 0; k < n; k++) {
+        double a = fabs(v[(size_t)k * AEROEL_RESPONSE_NVAL + ch]);
+        if (a > p) { p = a; *tp = t[k]; }
+    }
+    return p;
+}
+
+/* the terminal's summary of a response: peaks, and whether the tip twist
+ * grows or decays (its envelope, the peak of |phi| over the first and the
+ * last fifth of the run, and the mean exponential rate between them) */
+static void response_summary(const opts *o, const cli_model *m, const aeroel_response_result *res,
+                             const double *t, const double *v)
+{
+    int n = res->nsamples, f = n / 5 > 0 ? n / 5 : 1, k, ch;
+    double tp, pb = peak_of(n, t, v, AEROEL_OUT_V0, &tp);
+    printf("response: M %g (%.4g m/s), %s, %g s\n", o->mach, o->mach * m->speed_of_sound,
+           cli_aero_name(m->wing.model), o->time);
+    printf("  %d samples, RK4 step %.3g s\n", n, res->step);
+    printf("  tip bending: peak %.4g m at t = %.4g s\n", pb, tp);
+    pb = peak_of(n, t, v, AEROEL_OUT_PHI, &tp);
+    printf("  tip twist:   peak %.4g rad at t = %.4g s\n", pb, tp);
+    for (ch = 0; ch < 2 && n >= 10; ch++) {
+        int c = ch == 0 ? AEROEL_OUT_V0 : AEROEL_OUT_PHI;
+        double e0 = 0.0, e1 = 0.0;
+        for (k = 0; k < f; k++) {
+            double a = fabs(v[(size_t)k * AEROEL_RESPONSE_NVAL + c]);
+            double b = fabs(v[(size_t)(n - f + k) * AEROEL_RESPONSE_NVAL + c]);
+            if (a > e0) e0 = a;
+            if (b > e1) e1 = b;
+        }
+        if (e0 > 0.0 && e1 > 0.0) {
+            double rate = log(e1 / e0) / (t[n - f] - t[0]);
+            printf("  tip %s envelope %.3g -> %.3g: %s, mean rate %+.4g 1/s\n",
+                   ch == 0 ? "bending" : "twist  ", e0, e1, e1 > e0 ? "grows" : "decays", rate);
+        }
+    }
+    if (o->csv) printf("  csv: %s\n", cli_show(o->csv));
+    else printf("  the data: --csv FILE (or -o FILE; - for stdout)\n");
 }
 
 static int cmd_response(const opts *o, const cli_wing *w, cli_model *m)
@@ -634,10 +958,19 @@ static int cmd_response(const opts *o, const cli_wing *w, cli_model *m)
     }
     aeroel_aeroelastic_free(&ae);
     if (s != AEROEL_OK) { free(buf); return analysis_error(w, "the response", s, &ae.error); }
-    printf("t,tip_bending,tip_twist\n");
-    for (k = 0; k < res.nsamples; k++)
-        printf("%.6g,%.6g,%.6g\n", out.time[k], out.values[(size_t)k * AEROEL_RESPONSE_NVAL + AEROEL_OUT_V0],
-               out.values[(size_t)k * AEROEL_RESPONSE_NVAL + AEROEL_OUT_PHI]);
+    {
+        FILE *csv;
+        if ((s = open_csv(o, &csv)) != 0) { free(buf); return s; }
+        if (csv) {
+            fprintf(csv, "t,tip_bending,tip_twist\n");
+            for (k = 0; k < res.nsamples; k++)
+                fprintf(csv, "%.6g,%.6g,%.6g\n", out.time[k],
+                        out.values[(size_t)k * AEROEL_RESPONSE_NVAL + AEROEL_OUT_V0],
+                        out.values[(size_t)k * AEROEL_RESPONSE_NVAL + AEROEL_OUT_PHI]);
+        }
+        if ((s = close_csv(o, csv)) != 0) { free(buf); return s; }
+        if (!o->csv || strcmp(o->csv, "-") != 0) response_summary(o, m, &res, out.time, out.values);
+    }
     if (o->svg) {
         FILE *f = fopen(o->svg, "w");
         cli_series sb, sw;

@@ -25,6 +25,7 @@
 #define AEROEL_CLI_H
 
 #include <ctype.h>
+#include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -118,6 +119,8 @@ typedef struct cli_wing {
 
 /* resolved values (after defaults) */
 typedef struct cli_model {
+    aeroel_box box;                  /* a [box] wing's box (is_box) */
+    int is_box;
     aeroel_section sec;
     aeroel_structure st;
     aeroel_wing wing;
@@ -436,11 +439,19 @@ CLI_FN int cli_load(cli_wing *w, const char *file, int aero_override)
     int st;
     memset(w, 0, sizeof *w);
     cli_set_file(w, file);
-    if (!f) return cli_error(file, 0, "-", "cannot open the file");
+    if (!f) {   /* the system's reason, not a line and a key */
+        fprintf(stderr, "%s: cannot open: %s\n", file, strerror(errno));
+        return 1;
+    }
     text = (char *)malloc((size_t)CLI_MAX_FILE + 2);
     if (!text) { fclose(f); return cli_error(file, 0, "-", "out of memory"); }
     got = fread(text, 1, (size_t)CLI_MAX_FILE + 1, f);
-    if (ferror(f)) { fclose(f); free(text); return cli_error(file, 0, "-", "read error (a directory?)"); }
+    if (ferror(f)) {
+        fprintf(stderr, "%s: cannot read: %s\n", file, strerror(errno));
+        fclose(f);
+        free(text);
+        return 1;
+    }
     fclose(f);
     n = (long)got;
     if (n > CLI_MAX_FILE) { free(text); return cli_error(file, 1, "-", "file larger than 1 MiB: not a wing file"); }
@@ -548,13 +559,15 @@ CLI_FN int cli_build(const cli_wing *w, int aero_override, cli_model *m)
         }
     } else {
         aeroel_material mat;
-        aeroel_box box;
+        aeroel_box *bp = &m->box, box;
+        m->is_box = 1;
         mat.E1 = w->val[K_E1]; mat.E2 = w->val[K_E2];
         mat.G12 = w->val[K_G12]; mat.G13 = w->val[K_G13]; mat.G23 = w->val[K_G23];
         mat.nu12 = w->val[K_NU12]; mat.density = w->val[K_MDENS];
         s = aeroel_box_layup(&box, w->val[K_WIDTH], w->val[K_DEPTH], w->val[K_THICK],
                              (int)cli_get(w, K_LAYUP, AEROEL_CAS), &mat, w->nplies, w->plies);
-        if (s == AEROEL_OK) s = aeroel_box_section(&box, NULL, &m->sec);
+        *bp = box;
+        if (s == AEROEL_OK) s = aeroel_box_section(bp, NULL, &m->sec);
         if (s != AEROEL_OK) {
             int key = (s == AEROEL_ERR_PLY) ? K_NU12 : (s == AEROEL_ERR_GEOMETRY) ? K_THICK : K_PLIES;
             aeroel_error err;

@@ -175,7 +175,7 @@ for f in "$WINGS"/*.ini; do
     run "$T/o" "$T/e" divergence "$f";             rc=$?
     check "$b: divergence exits 0 ($(head -c 200 "$T/e"))" [ $rc -eq 0 ]
     check "$b: divergence output format" divergence_format "$T/o"
-    run "$T/o" "$T/e" vg "$f" --from 0.3 --to 0.5 --steps 3 --modes 3 --svg "$T/$b.svg"; rc=$?
+    run "$T/o" "$T/e" vg "$f" --from 0.3 --to 0.5 --steps 3 --modes 3 --svg "$T/$b.svg" --csv -; rc=$?
     check "$b: vg exits 0 ($(head -c 200 "$T/e"))" [ $rc -eq 0 ]
     check "$b: vg output format" vg_format "$T/o" 9
     check "$b: vg SVG well-formed with 3 series per panel" svg_check "$T/$b.svg" 6
@@ -185,8 +185,19 @@ check "examples/wings holds the wing files (found $nfiles)" [ "$nfiles" -ge 31 ]
 # one Mach number
 f="$WINGS/goland.ini"
 if [ -f "$f" ]; then
-    run "$T/o" "$T/e" vg "$f" --from 0.3 --to 0.3 --steps 1 --modes 2
+    run "$T/o" "$T/e" vg "$f" --from 0.3 --to 0.3 --steps 1 --modes 2 --csv -
     check "vg --from = --to --steps 1 gives one Mach number" vg_format "$T/o" 2
+    # the summary (the default) and the data in a file: Goland's T1 flutters
+    # near M 0.405 (137.6 m/s; 'flutter' gives 0.4046, the summary
+    # interpolates between the points of 0.05 in M: 2e-3)
+    run "$T/o" "$T/e" vg "$f" --aero incompressible -o "$T/vg.csv"
+    check "vg summary: the flutter branch named and placed" \
+        grep -q "^  T1  (mode 2, 95.7 rad/s): flutter near M 0.40[3-6]" "$T/o"
+    check "vg summary: the first instability" grep -q "^  first instability: flutter of T1 near M 0.40" "$T/o"
+    check "vg summary: B1 stays stable" grep -q "^  B1  (mode 1, 48.15 rad/s): stable" "$T/o"
+    check "vg summary: fits 80 columns" awk 'length($0) > 80 { exit 1 }' "$T/o"
+    check "vg -o FILE: the CSV (18 points x 6 branches, and the divergence root)" vg_format "$T/vg.csv" 108
+    check "vg summary names the CSV file" grep -q "^  csv: $T/vg.csv" "$T/o"
     "$AEROEL" flutter "$f" --aero incompressible >"$T/o" 2>"$T/e"
     check "goland incompressible flutter near 137 m/s" \
         awk '$1 == "speed" { exit !($3 > 130 && $3 < 145) }' "$T/o"
@@ -361,7 +372,8 @@ base | sed 's/^\[model\]/[flow]\ndensity = 0\n[model]/' | mk zero_rho; expect_er
 base | sed 's/^\[model\]/[flow]\nspeed_of_sound = -340\n[model]/' | mk neg_sound; expect_err neg_sound 14 speed_of_sound flutter
 "$AEROEL" modes "$T/does_not_exist.ini" >"$T/o" 2>"$T/e"
 check "missing file: exit 1" [ $? -eq 1 ]
-check "missing file: one line naming the file" grep -q "^$T/does_not_exist.ini:0: key '-': " "$T/e"
+check "missing file: one line naming the file and the system's reason" \
+    grep -qx "$T/does_not_exist.ini: cannot open: No such file or directory" "$T/e"
 "$AEROEL" modes "$T" >"$T/o" 2>"$T/e"
 check "a directory as FILE: exit 1" [ $? -eq 1 ]
 # a semichord is needed as soon as aerodynamics is asked for
@@ -403,7 +415,7 @@ check "--help documents the defaults" grep -q "default 12" "$T/o"
 check "--help documents the sections" grep -q "\[material\]" "$T/o"
 
 # ---------------------------------------------------- response (when present) ---
-"$AEROEL" response "$T/good.ini" --mach 0.2 --time 0.5 --svg "$T/resp.svg" >"$T/o" 2>"$T/e"
+"$AEROEL" response "$T/good.ini" --mach 0.2 --time 0.5 --svg "$T/resp.svg" --csv - >"$T/o" 2>"$T/e"
 rc=$?
 if [ $rc -eq 0 ]; then
     check "response output format" awk -F, -v re="$num_re" '
@@ -411,11 +423,66 @@ if [ $rc -eq 0 ]; then
         { if (NF != 3 || $1 !~ re || $2 !~ re || $3 !~ re) exit 1; n++ }
         END { if (n < 10) exit 1 }' "$T/o"
     check "response SVG well-formed" svg_check "$T/resp.svg" 0
+    "$AEROEL" response "$T/good.ini" --mach 0.2 --time 0.5 -o "$T/resp.csv" >"$T/o" 2>"$T/e"
+    check "response -o FILE: the CSV in the file" [ "$(head -n 1 "$T/resp.csv")" = "t,tip_bending,tip_twist" ]
+    check "response summary: peaks and decays (below flutter)" \
+        grep -q "^  tip twist   envelope .*: decays, mean rate -" "$T/o"
+    check "response summary: fits 80 columns" awk 'length($0) > 80 { exit 1 }' "$T/o"
+    usage_is "--csv with modes" 2 modes "$T/good.ini" --csv "$T/x.csv"
     usage_is "response without --mach" 2 response "$T/good.ini" --time 1
     usage_is "response --init bad" 2 response "$T/good.ini" --mach 0.2 --time 1 --init wiggle
     usage_is "response --time absurd" 2 response "$T/good.ini" --mach 0.2 --time 1e12
 else
     check "response not available: exit 1 with one line" [ $rc -eq 1 ] && [ "$(wc -l <"$T/e" | tr -d ' ')" = 1 ]
+fi
+
+# ------------------------------------ --version, section, modes --shapes ---
+"$AEROEL" --version >"$T/o" 2>&1
+check "--version: aeroel MAJOR.MINOR.PATCH" grep -qx "aeroel [0-9]*\.[0-9]*\.[0-9]*" "$T/o"
+if [ -f "$WINGS/table5.ini" -a -f "$WINGS/goland.ini" ]; then
+    kv() { sed -n "s/^$1 = //p" "$T/o"; }    # a key's value in $T/o
+    "$AEROEL" section "$WINGS/table5.ini" >"$T/o" 2>"$T/e"
+    check "section (box): exit 0" [ $? -eq 0 ]
+    check "section (box): kind, four walls of K11..K55" \
+        [ "$(kv kind)" = box -a "$(grep -c '^wall[0-3]\.K[0-9][0-9] = ' "$T/o")" = 40 ]
+    # the paper's box (Table 5, 15 deg): a37 of the CAS lay-up present, the
+    # symmetric box's a56 and S_alpha exactly zero (not round-off), b1 = mass
+    check "section (box): a33..a77 and b1..b18 present" \
+        [ -n "$(kv a33)" -a -n "$(kv a77)" -a -n "$(kv b1)" -a -n "$(kv b18)" ]
+    check "section (box): couplings that cancel print 0" [ "$(kv a56)" = 0 -a "$(kv S_alpha)" = 0 ]
+    check "section (box): b1 = mass" [ "$(kv b1)" = "$(kv mass)" ]
+    check "section (box): no -0 anywhere" sh -c "! grep -q ' = -0\$' '$T/o'"
+    # aspect ratio L / (2 b) = 14 / (2 0.8) = 8.75 (Eq. 16)
+    check "section: aspect ratio 8.75" [ "$(kv aspect_ratio)" = 8.75 ]
+    "$AEROEL" section "$WINGS/goland.ini" >"$T/o" 2>"$T/e"
+    check "section (beam): kind, a33 = EI, 2-D slope 2 pi" \
+        [ "$(kv kind)" = beam -a "$(kv a33)" = 9.77e+06 -a "$(kv lift_slope)" = 6.28319 ]
+    "$AEROEL" section "$WINGS/table5.ini" --mach 0.5 >"$T/o" 2>"$T/e"
+    # Diederich's slope rises with M (Eq. 15): above its M = 0 value 5.00907
+    check "section --mach 0.5: the slope at M 0.5 is above M 0's" \
+        awk -v s="$(kv lift_slope)" 'BEGIN { exit !(s > 5.00907) }'
+    usage_is "section --mach 1.5 (compressible)" 2 section "$WINGS/table5.ini" --mach 1.5
+    "$AEROEL" modes "$WINGS/goland.ini" --count 3 --shapes "$T/ms.csv" >"$T/o" 2>"$T/e"
+    check "modes --shapes: exit 0" [ $? -eq 0 ]
+    check "modes --shapes: header and 3 x 41 rows" \
+        [ "$(head -n 1 "$T/ms.csv")" = "mode,z_m,v0,thetax,phi" -a "$(wc -l <"$T/ms.csv" | tr -d ' ')" = 124 ]
+    # the clamped root: v0 = phi = 0 at z = 0; the first mode (bending) has
+    # its largest tip value positive
+    check "modes --shapes: clamped root, positive bending tip" awk -F, '
+        NR > 1 && $2 == 0 && ($3 != 0 || $5 != 0) { exit 1 }
+        NR > 1 && $1 == 1 && $2 > 6.09 { tip = $3 }
+        END { exit !(tip > 0) }' "$T/ms.csv"
+    usage_is "--shapes with flutter" 2 flutter "$WINGS/goland.ini" --shapes "$T/x.csv"
+    "$AEROEL" flutter "$WINGS/goland.ini" >"$T/o" 2>"$T/e"
+    # Goland (incompressible, 2-D slope): omega 69.97 rad/s, U 137.55 m/s,
+    # b 0.9144 m: k = omega b / U = 0.4652; q = rho U^2 / 2 = 11589 Pa
+    check "flutter: reduced frequency omega b / U_n" \
+        awk -v k="$(kv reduced_frequency)" 'BEGIN { exit !(k > 0.464 && k < 0.466) }'
+    check "flutter: dynamic pressure rho U^2 / 2" \
+        awk -v q="$(kv dynamic_pressure)" -v u="$(kv speed)" 'BEGIN { d = q - 0.6125 * u * u; exit !(d * d < 1e-4 * q * q) }'
+    check "flutter: energy shares sum to 1" awk -v b="$(kv energy_bending)" -v t="$(kv energy_torsion)" \
+        -v s="$(kv energy_shear)" 'BEGIN { d = b + t + s - 1; exit !(d * d < 1e-6) }'
+    check "flutter: the code in words" grep -q "^meaning = flutter, torsion-dominant, two branches coalescing" "$T/o"
 fi
 
 # ---------------------------------------------------------- 4. plots ---
