@@ -36,29 +36,38 @@
  *
  * Elsewhere include "aeroel.h" alone for the declarations. Link with -lm.
  *
- *     aeroel_beam_props p = {0};
+ * The Goland wing (examples/manual.c is this code; the tests compile it as
+ * C and as C++ and check what it prints):
+ *
+ *     aeroel_beam_props p = aeroel_beam_props_default();
+ *     aeroel_wing w = aeroel_wing_default();
  *     aeroel_section sec;
  *     aeroel_structure st;
- *     aeroel_modes md;
+ *     aeroel_aeroelastic ae;
+ *     aeroel_instability r;
  *     p.EI = 9.77e6; p.GJ = 0.987e6; p.mass = 35.71; p.I_alpha = 8.64;
  *     p.semichord = 0.9144; p.x_alpha = 0.2;
+ *     w.semichord = 0.9144; w.a = -0.34;
+ *     w.model = AEROEL_AERO_INCOMPRESSIBLE;     the textbook comparison:
+ *     w.lift_slope = AEROEL_SLOPE_2D;           Theodorsen-type loads, 2 pi
  *     if (aeroel_beam_section(&p, &sec) == AEROEL_OK &&
  *         aeroel_structure_init(&st, &sec, 6.096, 12) == AEROEL_OK) {
- *         if (aeroel_modes_compute(&st, &md) == AEROEL_OK) {
- *             ... md.omega[0], md.type[0] ...
- *             aeroel_modes_free(&md);
- *         }
- *         aeroel_wing w = {0};            (compressible, Diederich slope)
- *         aeroel_aeroelastic ae;
- *         aeroel_instability r;
- *         w.semichord = 0.9144; w.a = -0.34;
  *         if (aeroel_aeroelastic_init(&ae, &st, &w) == AEROEL_OK) {
- *             if (aeroel_stability(&ae, 1.225, 340.3, NULL, &r) == AEROEL_OK)
- *                 ... r.type, r.mach, r.speed, r.frequency, r.code ...
+ *             if (aeroel_stability(&ae, 1.225, 340.0, NULL, &r) == AEROEL_OK)
+ *                 printf("%s at %.1f m/s, %.1f rad/s (%s)\n",
+ *                        aeroel_instability_name(r.type), r.speed,
+ *                        r.frequency, r.code);
+ *             else
+ *                 printf("%s\n", ae.error.message);
  *             aeroel_aeroelastic_free(&ae);
  *         }
  *         aeroel_structure_free(&st);
  *     }
+ *
+ * prints "flutter at 137.6 m/s, 70.0 rad/s (TD)". With the defaults
+ * (compressible indicial functions, Diederich's 3-D lift slope for the
+ * aspect ratio L / 2b = 3.33, 0.57 x 2 pi at M = 0) the same wing flutters
+ * at 173.9 m/s, 63.5 rad/s (BD).
  *
  * Every function that can fail returns an int status: AEROEL_OK (0) or a
  * negative aeroel_status; aeroel_strerror() gives a readable sentence, and
@@ -344,6 +353,10 @@ typedef struct aeroel_section {
     double enclosed_area;   /* A_C, m^2 */
     double beta;            /* closed-contour integral of ds/h, 1 */
     double psi;             /* torsion function 2 A_C / (h beta) on the wall */
+    double semichord;       /* b that S_alpha = m x_alpha b was computed with
+                               (an equivalent beam with x_alpha != 0), else 0;
+                               aeroel_aeroelastic_init refuses a wing whose
+                               semichord differs */
 } aeroel_section;
 
 /* Section of a box by contour integration, exact for the rectangular box
@@ -376,6 +389,10 @@ typedef struct aeroel_beam_props {
 
 AEROEL_DEF int aeroel_beam_section(const aeroel_beam_props *beam,
                                    aeroel_section *sec);
+/* A zeroed struct to fill in, for C++ too (where "= {0}" warns under
+ * -Wextra). The same exists for aeroel_wing, aeroel_search and
+ * aeroel_response_options; zero is each option's default. */
+AEROEL_DEF aeroel_beam_props aeroel_beam_props_default(void);
 /* aeroel_beam_section's status for the same properties, with the reason:
  * "beam.GJ = -3: must be positive", "beam.I_alpha = ...: must exceed
  * mass (x_alpha semichord)^2 = ..." (err may be NULL). */
@@ -554,6 +571,9 @@ AEROEL_DEF int aeroel_lift_slope(const aeroel_wing *wing, double length, double 
  * flow for that wing's model (density, speed of sound > 0; Mach number > 0,
  * and < 1 for the compressible model), with the reason (err may be NULL). */
 AEROEL_DEF int aeroel_check_wing(const aeroel_wing *wing, aeroel_error *err);
+/* compressible, Diederich's slope, consistent normalisation, M cos(sweep),
+ * automatic lag functions; semichord and a still to set */
+AEROEL_DEF aeroel_wing aeroel_wing_default(void);
 AEROEL_DEF int aeroel_check_flow(const aeroel_wing *wing, const aeroel_flow *flow,
                                  aeroel_error *err);
 
@@ -722,6 +742,10 @@ typedef struct aeroel_instability {
                                    not a converged result (raise n) */
 } aeroel_instability;
 
+AEROEL_DEF aeroel_search aeroel_search_default(void);
+/* "stable", "flutter" or "divergence" (never NULL) */
+AEROEL_DEF const char *aeroel_instability_name(int type);
+
 /* The first instability along the Mach path at fixed density and speed of
  * sound (o may be NULL for the defaults). "None in range" is a result:
  * type = AEROEL_STABLE with status AEROEL_OK. A wing already unstable at
@@ -885,6 +909,7 @@ typedef struct aeroel_response_result {
  * (2 sqrt 2 / |lambda| on the imaginary axis, 2.785 / |lambda| on the
  * negative real axis); an eigenvalue with Re > 0 (a physical instability)
  * counts with the imaginary-axis bound. One aeroel_eigvals call. */
+AEROEL_DEF aeroel_response_options aeroel_response_options_default(void);
 AEROEL_DEF int aeroel_response_plan(aeroel_aeroelastic *ae, const aeroel_flow *flow,
                                     const aeroel_response_options *opt,
                                     aeroel_response_result *res);
@@ -1496,10 +1521,18 @@ static int aeroel__beam_section(const aeroel_beam_props *p, aeroel_section *sec,
     sec->I_warp = p->I_warp;
     sec->S_alpha = S;
     sec->shear_rigid = p->GA > 0.0 ? 0 : 1;
+    sec->semichord = p->x_alpha != 0.0 ? p->semichord : 0.0;
     if (aeroel__section_finite(sec) != AEROEL_OK)
         return aeroel__fail(e, AEROEL_ERR_RANGE, NULL, "beam", 0, 0.0,
                             "its section constants overflow");
     return AEROEL_OK;
+}
+
+AEROEL_DEF aeroel_beam_props aeroel_beam_props_default(void)
+{
+    aeroel_beam_props p;
+    memset(&p, 0, sizeof p);
+    return p;
 }
 
 AEROEL_DEF int aeroel_beam_section(const aeroel_beam_props *beam, aeroel_section *sec)
@@ -2330,6 +2363,13 @@ static int aeroel__check_wing(const aeroel_wing *w, aeroel_error *e)
     return AEROEL_OK;
 }
 
+AEROEL_DEF aeroel_wing aeroel_wing_default(void)
+{
+    aeroel_wing w;
+    memset(&w, 0, sizeof w);
+    return w;
+}
+
 AEROEL_DEF int aeroel_check_wing(const aeroel_wing *wing, aeroel_error *err)
 {
     aeroel__err_clear(err);
@@ -3022,6 +3062,15 @@ static int aeroel__aeroelastic_init(aeroel_aeroelastic *ae, const aeroel_structu
         return aeroel__fail(e, AEROEL_ERR_NULL, NULL, "st", 0, 0.0,
                             "not initialised (aeroel_structure_init) or already freed");
     if ((s_ = aeroel__check_wing(wing, e)) != AEROEL_OK) return s_;
+    /* the semichord is given twice for an equivalent beam with a CG offset:
+       they must agree (a mismatch silently moved the flutter speed) */
+    if (wing->model != AEROEL_AERO_NONE && st->sec.semichord > 0.0 &&
+        fabs(wing->semichord - st->sec.semichord) > 1e-9 * st->sec.semichord) {
+        char rule[128];
+        snprintf(rule, sizeof rule, "differs from beam.semichord = %.6g, with which S_alpha = m x_alpha b "
+                 "was computed", st->sec.semichord);
+        return aeroel__fail(e, AEROEL_ERR_VALUE, "wing", "semichord", 1, wing->semichord, rule);
+    }
     /* one function per field cannot bend and twist the span into a
        divergence shape (it answered "no divergence" where n >= 2 diverges) */
     if (wing->model != AEROEL_AERO_NONE && st->nfun < 2)
@@ -4834,6 +4883,23 @@ static int aeroel__coalescence(aeroel_aeroelastic *ae, double density, double so
  * proximity (smooth in M, so the Illinois variant of false position
  * converges superlinearly), with bisection whenever two steps have not
  * halved the bracket. */
+AEROEL_DEF aeroel_search aeroel_search_default(void)
+{
+    aeroel_search o;
+    memset(&o, 0, sizeof o);
+    return o;
+}
+
+AEROEL_DEF const char *aeroel_instability_name(int type)
+{
+    switch (type) {
+    case AEROEL_STABLE: return "stable";
+    case AEROEL_FLUTTER: return "flutter";
+    case AEROEL_DIVERGENCE: return "divergence";
+    default: return "unknown instability type";
+    }
+}
+
 static int aeroel__stability(aeroel_aeroelastic *ae, double density, double speed_of_sound,
                              const aeroel_search *o, aeroel_instability *res)
 {
@@ -5812,6 +5878,13 @@ static int aeroel__resp_plan(int ns, const double *A, double *work, const aeroel
     res->nsteps = (int)nstep;
     res->nsamples = (int)nsamp;
     return AEROEL_OK;
+}
+
+AEROEL_DEF aeroel_response_options aeroel_response_options_default(void)
+{
+    aeroel_response_options o;
+    memset(&o, 0, sizeof o);
+    return o;
 }
 
 static int aeroel__response_plan(aeroel_aeroelastic *ae, const aeroel_flow *flow,

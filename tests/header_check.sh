@@ -22,6 +22,15 @@ for cxx in g++ clang++; do
         try "$cxx C++11 $st" $cxx -std=c++11 -Wall -Wextra -pedantic -Werror -O2 $st -I. -c "$T/a.cpp" -o "$T/b.o"
     done
 done
+# the manual's example (examples/manual.c, the code at the top of aeroel.h)
+# as C and as C++, warning-free, and what it prints: Goland, incompressible
+# with the 2-D slope, 137.6 m/s and 70.0 rad/s (the textbook's 137 m/s)
+for build in "gcc -std=c99 -x c" "g++ -std=c++11 -x c++" "clang -std=c99 -x c" "clang++ -std=c++11 -x c++"; do
+    set -- $build
+    command -v "$1" > /dev/null || continue
+    try "manual example: $build" $build -Wall -Wextra -pedantic -Werror -O2 -I. examples/manual.c -o "$T/manual" -lm
+    try "manual example ($1) prints the manual's line" sh -c "'$T/manual' | grep -qx 'flutter at 137.6 m\/s, 70.0 rad\/s (TD)'"
+done
 if command -v nm > /dev/null && cc -std=c99 -O2 -I. -c "$T/a.c" -o "$T/a.o" 2> /dev/null; then
     w=$(nm "$T/a.o" | awk '$2 ~ /^[BbDd]$/ {print $3}' | tr '\n' ' ')
     try "no writable global state ($w)" test -z "$w"

@@ -247,6 +247,13 @@ static void test_analysis_errors(void)
     w2 = w; w2.model = 7;
     CHECK_STATUS(aeroel_aeroelastic_init(&ae, &st, &w2), AEROEL_ERR_VALUE);
     CHECK_ERR(ae.error, AEROEL_ERR_VALUE, "wing.model", NULL);
+    /* the semichord given twice (beam and wing) must agree: 0.9144 and 1.0 */
+    w2 = w; w2.semichord = 1.0;
+    CHECK_STATUS(aeroel_aeroelastic_init(&ae, &st, &w2), AEROEL_ERR_VALUE);
+    CHECK_ERR(ae.error, AEROEL_ERR_VALUE, "wing.semichord", "beam.semichord = 0.9144");
+    w2.model = AEROEL_AERO_NONE;            /* the structure alone has no use for it */
+    CHECK_STATUS(aeroel_aeroelastic_init(&ae, &st, &w2), AEROEL_OK);
+    aeroel_aeroelastic_free(&ae);
     w2 = w; w2.semichord = 0.0;
     CHECK_STATUS(aeroel_check_wing(&w2, &err), AEROEL_ERR_VALUE);
     CHECK_ERR(err, AEROEL_ERR_VALUE, "wing.semichord", NULL);

@@ -84,6 +84,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         aeroel_modes_free(&md);
     }
     wg.semichord = fuzz_num(&in, 0.9);
+    /* mostly the beam's own semichord (a different one is refused) */
+    if ((fuzz_byte(&in) & 3) != 0 && sec.semichord > 0.0) wg.semichord = sec.semichord;
     wg.a = fuzz_num(&in, -0.34);
     wg.sweep_deg = fuzz_num(&in, 0.0);
     wg.model = (int)(fuzz_byte(&in) % 4);
