@@ -121,91 +121,144 @@ static double spectrum_gap(int n, const double *wr, const double *wi,
 
 #define MAXRUNS 100000
 
+/* largest ||A x - lambda x|| / (||A||_F ||x||) over the eigenpairs of
+ * (wr, wi, v); a is read with stride (ia, ja) (row-major: (n, 1); the
+ * column-major dgeev output belongs to a^T, read as (1, n)), and v is
+ * row-major (aeroel) or column-major (dgeev) as cm says */
+static double vec_residual(int n, const double *a, int ia, int ja, const double *wr,
+                           const double *wi, const double *v, int cm)
+{
+    double anorm = 0.0, worst = 0.0, *xr, *xi;
+    int i, j, k;
+    xr = (double *)malloc(sizeof(double) * n);
+    xi = (double *)malloc(sizeof(double) * n);
+    for (i = 0; i < n * n; i++) anorm += a[i] * a[i];
+    anorm = sqrt(anorm);
+    if (anorm == 0.0) anorm = 1.0;
+    for (j = 0; j < n; j++) {
+        int cplx = wi[j] != 0.0 && j + 1 < n;
+        double res = 0.0, nrm = 0.0;
+        for (i = 0; i < n; i++) {
+            xr[i] = cm ? v[(size_t)j * n + i] : v[(size_t)i * n + j];
+            xi[i] = cplx ? (cm ? v[(size_t)(j + 1) * n + i] : v[(size_t)i * n + j + 1]) : 0.0;
+            nrm += xr[i] * xr[i] + xi[i] * xi[i];
+        }
+        for (i = 0; i < n; i++) {
+            double sr = -(wr[j] * xr[i] - wi[j] * xi[i]), si = -(wr[j] * xi[i] + wi[j] * xr[i]);
+            for (k = 0; k < n; k++) {
+                double aik = a[(size_t)i * ia + (size_t)k * ja];
+                sr += aik * xr[k];
+                si += aik * xi[k];
+            }
+            res += sr * sr + si * si;
+        }
+        res = sqrt(res / (nrm > 0.0 ? nrm : 1.0)) / anorm;
+        if (res > worst) worst = res;
+        if (cplx) j++;
+    }
+    free(xr); free(xi);
+    return worst;
+}
+
+/* the solves alternate; at least 3 rounds, then until each solver has run
+ * >= 0.3 s, and up to 7 rounds while the round robin has taken < 4 s */
+static int more_runs(int runs, const double *tot, int m)
+{
+    double sum = 0.0;
+    int i, low = 0;
+    for (i = 0; i < m; i++) { sum += tot[i]; if (tot[i] < 0.3) low = 1; }
+    if (runs >= MAXRUNS) return 0;
+    if (runs < 3 || low) return 1;
+    return runs < 7 && sum < 4.0;
+}
+
 static void bench_case(const char *name, int n, const double *a0)
 {
     double *a = (double *)malloc(sizeof(double) * n * n);
     double *v = (double *)malloc(sizeof(double) * n * n);
     double *wr = (double *)malloc(sizeof(double) * n);
     double *wi = (double *)malloc(sizeof(double) * n);
-    double *t_ae = (double *)malloc(sizeof(double) * MAXRUNS);
-    double *t_ev = (double *)malloc(sizeof(double) * MAXRUNS);
-    double tot_ae = 0.0, tot_ev = 0.0, t0, m_ae, m_ev;
-    int runs = 0, nev = 0, st = 0;
+    double *t[4], tot[4] = { 0.0, 0.0, 0.0, 0.0 }, t0, med[4], res;
+    int runs = 0, st = 0, nsolver = 2, s;
 #ifdef AEROEL_BENCH_LAPACK
-    double *t_la = (double *)malloc(sizeof(double) * MAXRUNS);
     double *wr2 = (double *)malloc(sizeof(double) * n);
     double *wi2 = (double *)malloc(sizeof(double) * n);
-    double *work, wq, tot_la = 0.0, m_la, dummy = 0.0;
+    double *vr = (double *)malloc(sizeof(double) * n * n);
+    double *work, wq, dummy = 0.0;
     int lwork = -1, info = 0, one = 1;
-    dgeev_("N", "N", &n, a, &n, wr2, wi2, &dummy, &one, &dummy, &one, &wq,
+    dgeev_("N", "V", &n, a, &n, wr2, wi2, &dummy, &one, vr, &n, &wq,
            &lwork, &info);
     lwork = (int)wq;
     work = (double *)malloc(sizeof(double) * (lwork > 1 ? lwork : 1));
+    nsolver = 4;
 #endif
+    for (s = 0; s < 4; s++) t[s] = (double *)malloc(sizeof(double) * MAXRUNS);
 
-    while (runs < MAXRUNS && (runs < 7 || tot_ae < 0.3
-#ifdef AEROEL_BENCH_LAPACK
-                              || tot_la < 0.3
-#endif
-                              )) {
+    while (more_runs(runs, tot, nsolver)) {
         t0 = now();
         memcpy(a, a0, sizeof(double) * n * n);
         st |= aeroel_eigvals(n, a, n, wr, wi);
-        t_ae[runs] = now() - t0;
-        tot_ae += t_ae[runs];
+        t[0][runs] = now() - t0;
+        t0 = now();
+        st |= aeroel_eig(n, a0, n, wr, wi, v, n);
+        t[1][runs] = now() - t0;
 #ifdef AEROEL_BENCH_LAPACK
         t0 = now();
         memcpy(a, a0, sizeof(double) * n * n);
         dgeev_("N", "N", &n, a, &n, wr2, wi2, &dummy, &one, &dummy, &one,
                work, &lwork, &info);
-        t_la[runs] = now() - t0;
-        tot_la += t_la[runs];
+        t[2][runs] = now() - t0;
+        t0 = now();
+        memcpy(a, a0, sizeof(double) * n * n);
+        dgeev_("N", "V", &n, a, &n, wr2, wi2, &dummy, &one, vr, &n,
+               work, &lwork, &info);
+        t[3][runs] = now() - t0;
 #endif
+        for (s = 0; s < nsolver; s++) tot[s] += t[s][runs];
         runs++;
     }
-    /* eigenvalues and eigenvectors (aeroel_eig), for information */
-    while (nev < MAXRUNS && (nev < 5 || tot_ev < 0.2)) {
-        t0 = now();
-        st |= aeroel_eig(n, a0, n, wr, wi, v, n);
-        t_ev[nev] = now() - t0;
-        tot_ev += t_ev[nev];
-        nev++;
-    }
-    memcpy(a, a0, sizeof(double) * n * n);
-    st |= aeroel_eigvals(n, a, n, wr, wi);
-    m_ae = median(t_ae, runs);
-    m_ev = median(t_ev, nev);
+    for (s = 0; s < nsolver; s++) med[s] = median(t[s], runs);
+    res = vec_residual(n, a0, n, 1, wr, wi, v, 0);
 #ifdef AEROEL_BENCH_LAPACK
-    m_la = median(t_la, runs);
-    printf("%-8s n=%4d  aeroel_eigvals %8.3f ms  dgeev(N,N) %8.3f ms  "
-           "ratio %.3f  | aeroel_eig %8.3f ms  [%d runs, |dlambda|/|lambda| %.1e%s]\n",
-           name, n, 1e3 * m_ae, 1e3 * m_la, m_ae / m_la, 1e3 * m_ev, runs,
-           spectrum_gap(n, wr, wi, wr2, wi2), st || info ? ", FAILED" : "");
-    free(t_la); free(wr2); free(wi2); free(work);
+    printf("%-6s %4d | %9.3f %9.3f %6.3f | %9.3f %9.3f %6.3f | %7.1e %7.1e %7.1e | %d%s\n",
+           name, n, 1e3 * med[0], 1e3 * med[2], med[0] / med[2],
+           1e3 * med[1], 1e3 * med[3], med[1] / med[3],
+           spectrum_gap(n, wr, wi, wr2, wi2), res,
+           vec_residual(n, a0, 1, n, wr2, wi2, vr, 1), runs, st || info ? "  FAILED" : "");
+    free(wr2); free(wi2); free(vr); free(work);
 #else
-    printf("%-8s n=%4d  aeroel_eigvals %8.3f ms  | aeroel_eig %8.3f ms  [%d runs%s]\n",
-           name, n, 1e3 * m_ae, 1e3 * m_ev, runs, st ? ", FAILED" : "");
+    printf("%-6s %4d | %9.3f | %9.3f | %7.1e | %d%s\n", name, n, 1e3 * med[0], 1e3 * med[1],
+           res, runs, st ? "  FAILED" : "");
 #endif
     fflush(stdout);
-    free(a); free(v); free(wr); free(wi); free(t_ae); free(t_ev);
+    for (s = 0; s < 4; s++) free(t[s]);
+    free(a); free(v); free(wr); free(wi);
 }
 
 int main(int argc, char **argv)
 {
-    static const int sizes[][2] = { { 45, 30 }, { 90, 60 } }; /* n = 120, 240 */
-    int s;
-    (void)argv;
+    /* aero: n = 2 nm + nl */
+    static const int sizes[][2] = { { 35, 30 }, { 70, 60 }, { 140, 120 }, { 280, 240 } };
+    int s, s0 = 0, s1 = 4;
+    if (argc > 1) { s0 = atoi(argv[1]); s1 = argc > 2 ? atoi(argv[2]) : s0 + 1; }
+    if (s0 < 0) s0 = 0;
+    if (s1 > 4) s1 = 4;
 #ifdef AEROEL_BENCH_LAPACK
-    printf("aeroel_eigvals vs %s dgeev (jobvl = jobvr = 'N'); ratio = aeroel / dgeev, "
-           "median time per solve\n", AEROEL_BENCH_LABEL);
+    printf("aeroel_eigvals / aeroel_eig vs %s dgeev (jobvl = 'N', jobvr = 'N' / 'V');\n"
+           "median ms per solve, ratio = aeroel / dgeev (below 1: aeroel faster), same run\n",
+           AEROEL_BENCH_LABEL);
     {
-        const char *t = getenv("OPENBLAS_NUM_THREADS");
-        if (t) printf("OPENBLAS_NUM_THREADS=%s\n", t);
+        const char *e = getenv("OPENBLAS_NUM_THREADS");
+        if (e) printf("OPENBLAS_NUM_THREADS=%s\n", e);
     }
+    printf("matrix    n |  eigvals     dgeev  ratio |      eig   dgeev(V)  ratio |"
+           " dlambda  res(ae)  res(la)| runs\n");
 #else
-    printf("aeroel_eigvals (built without LAPACK), median time per solve\n");
+    printf("aeroel_eigvals / aeroel_eig (built without LAPACK), median ms per solve\n");
+    printf("matrix    n |  eigvals |      eig | res(ae) | runs\n");
 #endif
-    for (s = 0; s < 2; s++) {
+    (void)argv;
+    for (s = s0; s < s1; s++) {
         int nm = sizes[s][0], nl = sizes[s][1], n = 2 * nm + nl;
         double *a = (double *)malloc(sizeof(double) * n * n);
         seed = 20240601ULL + (unsigned long long)n;
@@ -216,6 +269,5 @@ int main(int argc, char **argv)
         bench_case("aero", n, a);
         free(a);
     }
-    (void)argc;
     return 0;
 }
