@@ -3223,6 +3223,85 @@ static void aeroel__dot2(int m, const double *x0, const double *x1,
     *d1 = r0 + r1;
 }
 
+/* C += alpha A B (m x n, row-major, leading dimension ldc) with A(i, p) =
+ * a[i ars + p acs] and B(p, j) = b[p brs + j bcs]: any of A, A^T, B, B^T.
+ * The usual blocking for cache (K. Goto, R. van de Geijn, ACM TOMS 34,
+ * 2008): blocks of B (AEROEL__GK x AEROEL__GN) and of A (AEROEL__GM x
+ * AEROEL__GK) are packed in 4-wide strips (zero-padded at the edges), and a
+ * 4 x 4 tile of C is accumulated in registers over a K block; the tile's
+ * rows of four lanes vectorise at -O2. Every entry of C sums its K block
+ * in order p = 0, 1, ..., whatever its position, so a row gets the same
+ * result whichever rows and columns are computed with it. pack:
+ * AEROEL__GEMM_WS doubles. */
+#define AEROEL__GK 128
+#define AEROEL__GN 256
+#define AEROEL__GM 64
+#define AEROEL__GEMM_WS (AEROEL__GK * AEROEL__GN + AEROEL__GM * AEROEL__GK)
+
+static void aeroel__gemm_tile(int kb, const double *ap, const double *bp, double *c, int ldc,
+                              int mr, int nr, double alpha)
+{
+    double r0[4] = { 0, 0, 0, 0 }, r1[4] = { 0, 0, 0, 0 }, r2[4] = { 0, 0, 0, 0 }, r3[4] = { 0, 0, 0, 0 };
+    int p, q, i;
+    for (p = 0; p < kb; p++) {
+        const double *b = bp + 4 * p, *a = ap + 4 * p;
+        double a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3];
+        double b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3];
+        r0[0] += a0 * b0; r0[1] += a0 * b1; r0[2] += a0 * b2; r0[3] += a0 * b3;
+        r1[0] += a1 * b0; r1[1] += a1 * b1; r1[2] += a1 * b2; r1[3] += a1 * b3;
+        r2[0] += a2 * b0; r2[1] += a2 * b1; r2[2] += a2 * b2; r2[3] += a2 * b3;
+        r3[0] += a3 * b0; r3[1] += a3 * b1; r3[2] += a3 * b2; r3[3] += a3 * b3;
+    }
+    if (mr == 4 && nr == 4) {
+        double *r = c;
+        for (q = 0; q < 4; q++) r[q] += alpha * r0[q];
+        r += ldc;
+        for (q = 0; q < 4; q++) r[q] += alpha * r1[q];
+        r += ldc;
+        for (q = 0; q < 4; q++) r[q] += alpha * r2[q];
+        r += ldc;
+        for (q = 0; q < 4; q++) r[q] += alpha * r3[q];
+    } else {
+        for (i = 0; i < mr; i++) {
+            const double *t = i == 0 ? r0 : i == 1 ? r1 : i == 2 ? r2 : r3;
+            for (q = 0; q < nr; q++) c[(size_t)i * ldc + q] += alpha * t[q];
+        }
+    }
+}
+
+static void aeroel__gemm(int m, int n, int k, double alpha, const double *a, int ars, int acs,
+                         const double *b, int brs, int bcs, double *c, int ldc, double *pack)
+{
+    double *bp = pack, *ap = pack + AEROEL__GK * AEROEL__GN;
+    int pk, jn, im, i, j, p, q;
+    for (pk = 0; pk < k; pk += AEROEL__GK) {
+        int kb = k - pk < AEROEL__GK ? k - pk : AEROEL__GK;
+        for (jn = 0; jn < n; jn += AEROEL__GN) {
+            int nb = n - jn < AEROEL__GN ? n - jn : AEROEL__GN;
+            for (j = 0; j < nb; j += 4)
+                for (p = 0; p < kb; p++) {
+                    double *d = bp + (size_t)j * kb + 4 * p;
+                    const double *src = b + (size_t)(pk + p) * brs + (size_t)(jn + j) * bcs;
+                    for (q = 0; q < 4; q++) d[q] = j + q < nb ? src[(size_t)q * bcs] : 0.0;
+                }
+            for (im = 0; im < m; im += AEROEL__GM) {
+                int mb = m - im < AEROEL__GM ? m - im : AEROEL__GM;
+                for (i = 0; i < mb; i += 4)
+                    for (p = 0; p < kb; p++) {
+                        double *d = ap + (size_t)i * kb + 4 * p;
+                        const double *src = a + (size_t)(im + i) * ars + (size_t)(pk + p) * acs;
+                        for (q = 0; q < 4; q++) d[q] = i + q < mb ? src[(size_t)q * ars] : 0.0;
+                    }
+                for (i = 0; i < mb; i += 4)
+                    for (j = 0; j < nb; j += 4)
+                        aeroel__gemm_tile(kb, ap + (size_t)i * kb, bp + (size_t)j * kb,
+                                          c + (size_t)(im + i) * ldc + jn + j, ldc,
+                                          mb - i < 4 ? mb - i : 4, nb - j < 4 ? nb - j : 4, alpha);
+            }
+        }
+    }
+}
+
 /* Householder reflector [GVL Alg. 5.1.1, LAPACK normalisation v(0) = 1]:
  * finds tau and v with (I - tau [1; v][1; v]^T) [alpha; x] = [beta; 0].
  * x (m entries, stride inc) is overwritten by v and *alpha by beta; returns
@@ -3379,13 +3458,14 @@ static void aeroel__balance(int n, double *a, int lda, int *plo, int *phi,
  * whole matrix is transformed (rows 0..hi, columns up to n-1, as needed for
  * the Schur form) and the vectors v of P_k are kept below the subdiagonal
  * of column k with tau[k]; otherwise only the block is updated and the part
- * below the subdiagonal is set to zero. work: 2 n doubles. */
-static void aeroel__hessenberg(int n, double *a, int lda, int lo, int hi,
-                               int full, double *tau, double *work)
+ * below the subdiagonal is set to zero. Columns kstart..hi-2 (those before
+ * kstart already reduced). work: 2 n doubles. */
+static void aeroel__hessenberg_unblocked(int n, double *a, int lda, int lo, int hi, int kstart,
+                                         int full, double *tau, double *work)
 {
     double *v = work, *w = work + n;
     int k, i, r, r0 = full ? 0 : lo, c1 = full ? n : hi + 1;
-    for (k = lo; k < hi - 1; k++) {
+    for (k = kstart; k < hi - 1; k++) {
         int m = hi - k, nc = c1 - (k + 1);   /* rows k+1..hi */
         double alpha = a[(size_t)(k + 1) * lda + k], t;
         t = aeroel__house(m - 1, &alpha, a + (size_t)(k + 2) * lda + k, lda);
@@ -3425,20 +3505,187 @@ static void aeroel__hessenberg(int n, double *a, int lda, int lo, int hi,
     }
 }
 
+/* Blocked Hessenberg reduction after LAPACK's dgehrd/dlahr2 design
+ * (G. Quintana-Orti and R. van de Geijn, "Improving the performance of
+ * reduction to Hessenberg form", ACM TOMS 32, 2006): the reflectors of a
+ * panel of nb columns are found one column at a time, each column first
+ * brought up to date by the panel's earlier reflectors, while
+ * Y = A V T is accumulated (Q = P_k ... P_(k+nb-1) = I - V T V^T); then the
+ * rest of the matrix is updated by matrix products, from the right
+ * A <- A - Y V^T and from the left A <- (I - V T^T V^T) A. Only the product
+ * A v of each column (the trailing matrix read once per column) remains a
+ * matrix-vector operation. Panels while more than AEROEL__HESS_NX columns
+ * remain, the rest unblocked; same arguments and result as the unblocked
+ * reduction (to rounding), work: aeroel__hess_ws(n) doubles. */
+#define AEROEL__HESS_NB 16
+#define AEROEL__HESS_NX 96
+static size_t aeroel__hess_ws(int n)
+{
+    return 2 * (size_t)n + 3 * (size_t)AEROEL__HESS_NB * (size_t)n + AEROEL__HESS_NB * AEROEL__HESS_NB +
+           (size_t)n + AEROEL__GEMM_WS;
+}
+
+static void aeroel__hessenberg(int n, double *a, int lda, int lo, int hi,
+                               int full, double *tau, double *work)
+{
+    const int nb = AEROEL__HESS_NB;
+    double *Y = work + 2 * (size_t)n, *Vt = Y + (size_t)nb * n, *W = Vt + (size_t)nb * n;
+    double *T = W + (size_t)nb * n, *bc = T + nb * nb, *pack = bc + n;
+    int k = lo, r0 = full ? 0 : lo, c1 = full ? n : hi + 1, i, j, l, r;
+#define AEROEL__A(i, j) a[(size_t)(i) * lda + (j)]
+    for (; hi - k - 1 > AEROEL__HESS_NX; k += nb) {
+        int ib = nb < hi - 1 - k ? nb : hi - 1 - k, m = hi - k, nc;
+        for (j = 0; j < ib; j++) {
+            int c = k + j;
+            double t, alpha, *vj = Vt + (size_t)j * m;
+            for (r = 0; r < m; r++) bc[r] = AEROEL__A(k + 1 + r, c);
+            if (j > 0) {
+                double *wv = W;   /* j entries */
+                /* from the right: b -= Y(k+1:hi, 0:j-1) V(c, 0:j-1)^T */
+                for (r = 0; r < m; r++) {
+                    const double *y = Y + (size_t)(k + 1 + r) * nb;
+                    double sum = 0.0;
+                    for (i = 0; i < j; i++) sum += y[i] * Vt[(size_t)i * m + j - 1];
+                    bc[r] -= sum;
+                }
+                /* from the left: b -= V T^T V^T b */
+                for (i = 0; i < j; i++)
+                    wv[i] = aeroel__dot(m - i, Vt + (size_t)i * m + i, bc + i);
+                for (i = j - 1; i >= 0; i--) {
+                    double sum = 0.0;
+                    for (l = 0; l <= i; l++) sum += T[l * nb + i] * wv[l];
+                    wv[i] = sum;
+                }
+                for (i = 0; i < j; i++)
+                    aeroel__axpy(m - i, -wv[i], Vt + (size_t)i * m + i, bc + i);
+            }
+            alpha = bc[j];
+            t = aeroel__house(m - j - 1, &alpha, bc + j + 1, 1);
+            bc[j] = alpha;
+            if (tau) tau[c] = t;
+            for (r = 0; r < j; r++) vj[r] = 0.0;
+            vj[j] = 1.0;
+            for (r = j + 1; r < m; r++) vj[r] = bc[r];
+            for (r = 0; r <= j; r++) AEROEL__A(k + 1 + r, c) = bc[r];
+            for (r = j + 1; r < m; r++) AEROEL__A(k + 1 + r, c) = full ? bc[r] : 0.0;
+            /* Y(k+1:hi, j) = t (A(k+1:hi, c+1:hi) v - Y(k+1:hi, 0:j-1) V^T v) with
+             * the trailing columns not yet updated, as Y = A V T needs */
+            for (r = k + 1; r + 1 <= hi; r += 2) {
+                double d0, d1;
+                aeroel__dot2(hi - c, &AEROEL__A(r, c + 1), &AEROEL__A(r + 1, c + 1), vj + j, &d0, &d1);
+                Y[(size_t)r * nb + j] = d0;
+                Y[(size_t)(r + 1) * nb + j] = d1;
+            }
+            if (r <= hi) Y[(size_t)r * nb + j] = aeroel__dot(hi - c, &AEROEL__A(r, c + 1), vj + j);
+            for (i = 0; i < j; i++) W[i] = aeroel__dot(m - j, Vt + (size_t)i * m + j, vj + j);
+            for (r = k + 1; r <= hi; r++) {
+                double *y = Y + (size_t)r * nb, sum = 0.0;
+                for (i = 0; i < j; i++) sum += y[i] * W[i];
+                y[j] = t * (y[j] - sum);
+            }
+            /* T(0:j-1, j) = -t T(0:j-1, 0:j-1) V^T v, T(j, j) = t */
+            for (i = 0; i < j; i++) {
+                double sum = 0.0;
+                for (l = i; l < j; l++) sum += T[i * nb + l] * W[l];
+                T[i * nb + j] = -t * sum;
+            }
+            T[j * nb + j] = t;
+            for (i = j + 1; i < nb; i++) T[i * nb + j] = 0.0;
+        }
+        /* Y(r0:k, :) = A(r0:k, k+1:hi) V T */
+        for (r = r0; r <= k; r++)
+            for (j = 0; j < ib; j++) Y[(size_t)r * nb + j] = 0.0;
+        aeroel__gemm(k - r0 + 1, ib, m, 1.0, &AEROEL__A(r0, k + 1), lda, 1, Vt, 1, m,
+                     Y + (size_t)r0 * nb, nb, pack);
+        for (r = r0; r <= k; r++) {
+            double *y = Y + (size_t)r * nb;
+            for (j = ib - 1; j >= 0; j--) {
+                double sum = 0.0;
+                for (l = 0; l <= j; l++) sum += y[l] * T[l * nb + j];
+                y[j] = sum;
+            }
+        }
+        /* from the right: A(r0:hi, k+ib:hi) -= Y V(ib-1:m-1, :)^T, and the
+         * panel's columns k+1..k+ib-1 above row k+1 (V unit lower
+         * triangular there) */
+        aeroel__gemm(hi - r0 + 1, hi - k - ib + 1, ib, -1.0, Y + (size_t)r0 * nb, nb, 1,
+                     Vt + ib - 1, m, 1, &AEROEL__A(r0, k + ib), lda, pack);
+        for (r = r0; r <= k; r++) {
+            const double *y = Y + (size_t)r * nb;
+            for (j = 0; j + 1 < ib; j++) {   /* column k+1+j, V row j */
+                double sum = 0.0;
+                for (i = 0; i <= j; i++) sum += y[i] * Vt[(size_t)i * m + j];
+                AEROEL__A(r, k + 1 + j) -= sum;
+            }
+        }
+        /* from the left: A(k+1:hi, k+ib:c1-1) -= V T^T (V^T A) */
+        nc = c1 - (k + ib);
+        for (i = 0; i < ib * nc; i++) W[i] = 0.0;
+        aeroel__gemm(ib, nc, m, 1.0, Vt, m, 1, &AEROEL__A(k + 1, k + ib), lda, 1, W, nc, pack);
+        for (i = ib - 1; i >= 0; i--) {
+            double *wi_ = W + (size_t)i * nc;
+            for (r = 0; r < nc; r++) wi_[r] *= T[i * nb + i];
+            for (l = 0; l < i; l++) aeroel__axpy(nc, T[l * nb + i], W + (size_t)l * nc, wi_);
+        }
+        aeroel__gemm(m, nc, ib, -1.0, Vt, 1, m, W, nc, 1, &AEROEL__A(k + 1, k + ib), lda, pack);
+    }
+#undef AEROEL__A
+    aeroel__hessenberg_unblocked(n, a, lda, lo, hi, k, full, tau, work);
+}
+
 /* Forms Q = P_lo ... P_(hi-2) (n x n, identity outside lo+1..hi) in q from
  * the vectors kept by aeroel__hessenberg(full = 1), accumulating backwards so
  * that each reflector meets only the columns it changes; then clears the
- * vectors from a. work: n doubles. */
+ * vectors from a. work: aeroel__hess_ws(n) doubles when hi - lo - 1 >
+ * AEROEL__HESS_NX, else n. */
 static void aeroel__form_q(int n, double *a, int lda, int lo, int hi,
                            const double *tau, double *q, int ldq, double *work)
 {
-    int i, j, k;
+    int i, j, k, kb, nr = hi - 1 - lo;   /* reflectors lo..hi-2 */
     for (i = 0; i < n; i++) {
         double *r = q + (size_t)i * ldq;
         for (j = 0; j < n; j++) r[j] = 0.0;
         r[i] = 1.0;
     }
-    for (k = hi - 2; k >= lo; k--) {
+    k = hi - 2;
+    if (nr > AEROEL__HESS_NX) {
+        /* blocked, as LAPACK's dorghr/dorgqr: blocks of nb reflectors from
+         * the last, each applied as I - V T V^T (T as in dlarft) by matrix
+         * products to Q(kb+1:hi, kb+1:hi); the first partial block (the
+         * lowest reflectors) last */
+        const int nb = AEROEL__HESS_NB;
+        double *Vt = work + 2 * (size_t)n, *W = Vt + (size_t)nb * n, *T = W + (size_t)nb * n;
+        double *pack = T + nb * nb + n;
+        for (kb = lo + ((nr - 1) / nb) * nb; kb >= lo; kb -= nb) {
+            int ib = hi - 1 - kb < nb ? hi - 1 - kb : nb, m = hi - kb, l, r;
+            double *qs = q + (size_t)(kb + 1) * ldq + kb + 1;
+            for (j = 0; j < ib; j++) {
+                double *vj = Vt + (size_t)j * m, t = tau[kb + j];
+                for (r = 0; r < j; r++) vj[r] = 0.0;
+                vj[j] = 1.0;
+                for (r = j + 1; r < m; r++) vj[r] = a[(size_t)(kb + 1 + r) * lda + kb + j];
+                /* T(0:j-1, j) = -t T(0:j-1, 0:j-1) V^T v */
+                for (i = 0; i < j; i++) W[i] = aeroel__dot(m - j, Vt + (size_t)i * m + j, vj + j);
+                for (i = 0; i < j; i++) {
+                    double sum = 0.0;
+                    for (l = i; l < j; l++) sum += T[i * nb + l] * W[l];
+                    T[i * nb + j] = -t * sum;
+                }
+                T[j * nb + j] = t;
+            }
+            /* Qs -= V T (V^T Qs) */
+            for (i = 0; i < ib * m; i++) W[i] = 0.0;
+            aeroel__gemm(ib, m, m, 1.0, Vt, m, 1, qs, ldq, 1, W, m, pack);
+            for (i = 0; i < ib; i++) {
+                double *wi_ = W + (size_t)i * m;
+                for (r = 0; r < m; r++) wi_[r] *= T[i * nb + i];
+                for (l = i + 1; l < ib; l++) aeroel__axpy(m, T[i * nb + l], W + (size_t)l * m, wi_);
+            }
+            aeroel__gemm(m, m, ib, -1.0, Vt, 1, m, W, m, 1, qs, ldq, pack);
+        }
+        k = lo - 1;
+    }
+    for (; k >= lo; k--) {
         int m = hi - k, nc = m;              /* rows and columns k+1..hi */
         double t = tau[k], *w = work;
         if (t == 0.0) continue;
@@ -3885,14 +4132,16 @@ static void aeroel__small_solve(int nb, const double *t, int ldt, double wr,
  * v = Q x overwrites the columns of q (which needs only columns 0..j of Q
  * for column j, so the work proceeds from the right). Every entry of x is
  * kept below xbig = 1e300 / (n max(1, max|t|)), so no sum can overflow.
- * work: 2 n doubles. */
-static void aeroel__schur_vectors(int n, const double *t, int ldt,
+ * For n - 1 > AEROEL__HESS_NX the vectors x are kept in t (overwriting it)
+ * and V = Q X is formed by matrix products at the end. work: 2 n doubles,
+ * or (blocked) 66 n + AEROEL__GEMM_WS. */
+static void aeroel__schur_vectors(int n, double *t, int ldt,
                                   const double *wr, const double *wi,
                                   double *q, int ldq, double *work)
 {
     const double smlnum = AEROEL__SAFMIN * ((double)n / AEROEL__EPS);
     double *xr = work, *xi = work + n, tmax = 0.0, xbig;
-    int i, j, k, r;
+    int i, j, k, r, blocked = n - 1 > AEROEL__HESS_NX;
     for (i = 0; i < n; i++)
         for (k = i > 0 ? i - 1 : 0; k < n; k++)
             if (fabs(t[(size_t)i * ldt + k]) > tmax) tmax = fabs(t[(size_t)i * ldt + k]);
@@ -3945,6 +4194,15 @@ static void aeroel__schur_vectors(int n, const double *t, int ldt,
             if (fabs(xr[i]) + fabs(xi[i]) > xmax) xmax = fabs(xr[i]) + fabs(xi[i]);
         xmax = 1.0 / xmax;
         for (i = 0; i <= j; i++) { xr[i] *= xmax; xi[i] *= xmax; }
+        if (blocked) {
+            /* x into columns j0..j of t, which no later (smaller) j reads */
+            for (i = 0; i <= j; i++) {
+                t[(size_t)i * ldt + j0] = xr[i];
+                if (cplx) t[(size_t)i * ldt + j] = xi[i];
+            }
+            j = j0;
+            continue;
+        }
         for (r = 0; r < n; r++) {
             double *qr = q + (size_t)r * ldq;
             double sr = aeroel__dot(j + 1, qr, xr);
@@ -3957,6 +4215,25 @@ static void aeroel__schur_vectors(int n, const double *t, int ldt,
             }
         }
         j = j0;
+    }
+    if (blocked) {
+        /* V = Q X by matrix products, X (upper triangular but for the
+         * entries of a pair's first column one row below the diagonal) now
+         * in t: a block of 64 rows of V at a time in work, column blocks of
+         * 64 summing over the rows of X that can be nonzero */
+        double *tmp = work + 2 * (size_t)n, *pack = tmp + 64 * (size_t)n;
+        int rb, cb;
+        for (rb = 0; rb < n; rb += 64) {
+            int mr = n - rb < 64 ? n - rb : 64;
+            for (i = 0; i < mr * n; i++) tmp[i] = 0.0;
+            for (cb = 0; cb < n; cb += 64) {
+                int nc = n - cb < 64 ? n - cb : 64, kk = cb + nc + 1 < n ? cb + nc + 1 : n;
+                aeroel__gemm(mr, nc, kk, 1.0, q + (size_t)rb * ldq, ldq, 1, t + cb, ldt, 1,
+                             tmp + cb, n, pack);
+            }
+            for (i = 0; i < mr; i++)
+                memcpy(q + (size_t)(rb + i) * ldq, tmp + (size_t)i * n, sizeof(double) * n);
+        }
     }
 }
 
@@ -4005,11 +4282,13 @@ AEROEL_DEF int aeroel_eigvals(int n, double *a, int lda, double *wr, double *wi)
 {
     double *work, *copy;
     int lo, hi, i, st, e, pass;
+    size_t nw;
     if (!a || !wr || !wi) return AEROEL_ERR_NULL;
     if ((st = aeroel__eig_check(n, a, lda)) != AEROEL_OK) return st;
-    work = (double *)AEROEL_MALLOC(sizeof(double) * (2 * (size_t)n + (size_t)n * n));
+    nw = n - 1 > AEROEL__HESS_NX ? aeroel__hess_ws(n) : 2 * (size_t)n;
+    work = (double *)AEROEL_MALLOC(sizeof(double) * (nw + (size_t)n * n));
     if (!work) return AEROEL_ERR_NOMEM;
-    copy = work + 2 * (size_t)n;
+    copy = work + nw;
     e = aeroel__pow2_scale(n, a, lda, copy, n, 0);
     for (pass = 1; pass >= 0; pass--) {   /* balanced; unbalanced if the trace test fails */
         for (i = 0; i < n; i++) memcpy(a + (size_t)i * lda, copy + (size_t)i * n, sizeof(double) * n);
@@ -4068,8 +4347,16 @@ static void aeroel__eig_normalise(int n, double *v, int ldv, const double *wi, i
     if (cplx) v[(size_t)imax * ldv + j + 1] = 0.0;
 }
 
+/* workspace of aeroel__eig_core beyond its 2 n (scale, tau) */
+static size_t aeroel__eig_ws(int n)
+{
+    size_t h = aeroel__hess_ws(n), v = 66 * (size_t)n + AEROEL__GEMM_WS;
+    return n - 1 > AEROEL__HESS_NX ? (h > v ? h : v) : 2 * (size_t)n;
+}
+
 /* The eigen-decomposition of h (n x n, overwritten), normalised vectors in
- * v; with scaling = 0 the balancing permutes only. ws: 4 n doubles. */
+ * v; with scaling = 0 the balancing permutes only. ws: 2 n +
+ * aeroel__eig_ws(n) doubles. */
 static int aeroel__eig_core(int n, double *h, double *wr, double *wi, double *v, int ldv, int scaling,
                             double *ws, int *perm)
 {
@@ -4142,7 +4429,7 @@ AEROEL_DEF int aeroel_eig(int n, const double *a, int lda, double *wr,
     if (ldv < n) return AEROEL_ERR_SIZE;
     if ((st = aeroel__eig_check(n, a, lda)) != AEROEL_OK) return st;
     nn = (size_t)n * n;
-    h = (double *)AEROEL_MALLOC(sizeof(double) * (2 * nn + 4 * (size_t)n));
+    h = (double *)AEROEL_MALLOC(sizeof(double) * (2 * nn + 2 * (size_t)n + aeroel__eig_ws(n)));
     perm = (int *)AEROEL_MALLOC(sizeof(int) * (size_t)n);
     if (!h || !perm) { if (h) AEROEL_FREE(h); if (perm) AEROEL_FREE(perm); return AEROEL_ERR_NOMEM; }
     hs = h + nn;
