@@ -9,7 +9,7 @@ CLI_DEPS = aeroel.h examples/aeroel_cli.h
 FIGS    = fig3 fig5 fig6 fig13 fig14 fig15 loads
 
 .PHONY: all run test test-lib test-cli plots sanitize valgrind bench clean indicial-table sweep-check fuzz lint tsan parallel
-all: $(EXAMPLES) $(B)/tests $(B)/sweep-matrix $(B)/svg-check
+all: $(EXAMPLES) $(B)/tests $(B)/sweep-matrix $(B)/svg-check $(B)/eig-blocked-check
 
 $(B):
 	@mkdir -p $(B)
@@ -47,6 +47,11 @@ $(B)/fuzz-replay-%: tests/fuzz/fuzz_%.c tests/fuzz/standalone.c tests/fuzz/fuzz.
 $(B)/thread-check: tests/test_threads.c aeroel.h | $(B)
 	-$(CC) $(CFLAGS) -pthread tests/test_threads.c -o $@ $(LDLIBS)
 
+# the eigensolver's blocked paths against the unblocked ones (static
+# functions of aeroel.h, hence a program of its own)
+$(B)/eig-blocked-check: tests/test_eig_blocked.c tests/test.h aeroel.h | $(B)
+	$(CC) $(CFLAGS) tests/test_eig_blocked.c -o $@ $(LDLIBS)
+
 $(B)/svg-check: tests/test_svg.c $(CLI_DEPS) | $(B)
 	$(CC) $(CFLAGS) tests/test_svg.c -o $@ $(LDLIBS)
 
@@ -61,8 +66,9 @@ run: $(B)/structure $(B)/tn2121
 
 # Every test: the library's, then the command-line driver's (whose last line
 # sums both).
-test: $(B)/tests $(B)/aeroel $(B)/sweep-matrix $(B)/svg-check $(B)/thread-check $(FUZZ_TARGETS:%=$(B)/fuzz-replay-%) plots
+test: $(B)/tests $(B)/aeroel $(B)/sweep-matrix $(B)/svg-check $(B)/thread-check $(B)/eig-blocked-check $(FUZZ_TARGETS:%=$(B)/fuzz-replay-%) plots
 	TESTS=$(B)/tests SWEEP=$(B)/sweep-matrix SVG=$(B)/svg-check FUZZ=$(B)/fuzz-replay AEROEL=$(B)/aeroel \
+	    EIGBLK=$(B)/eig-blocked-check \
 	    THREADS=$(B)/thread-check PLOTS=$(B)/plots sh tests/run_all.sh
 
 # the parallel parametric study (OpenMP where the compiler has it)
@@ -112,10 +118,13 @@ sanitize: | $(B)
 	    -fno-sanitize-recover=all -I. examples/aeroel.c -o $(B)/aeroel-san $(LDLIBS)
 	$(CC) -std=c99 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined \
 	    -fno-sanitize-recover=all tests/sweep_matrix.c -o $(B)/sweep-matrix-san $(LDLIBS)
+	$(CC) -std=c99 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined \
+	    -fno-sanitize-recover=all tests/test_eig_blocked.c -o $(B)/eig-blocked-check-san $(LDLIBS)
 	for t in $(FUZZ_TARGETS); do \
 	    $(CC) -std=c99 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all \
 	        tests/fuzz/fuzz_$$t.c tests/fuzz/standalone.c -o $(B)/fuzz-san-$$t $(LDLIBS) || exit 1; done
 	TESTS=$(B)/tests-san SWEEP=$(B)/sweep-matrix-san FUZZ=$(B)/fuzz-san AEROEL=$(B)/aeroel-san \
+	    EIGBLK=$(B)/eig-blocked-check-san \
 	    sh tests/run_all.sh
 
 valgrind: $(B)/tests

@@ -3636,10 +3636,11 @@ static void aeroel__hessenberg(int n, double *a, int lda, int lo, int hi,
 /* Forms Q = P_lo ... P_(hi-2) (n x n, identity outside lo+1..hi) in q from
  * the vectors kept by aeroel__hessenberg(full = 1), accumulating backwards so
  * that each reflector meets only the columns it changes; then clears the
- * vectors from a. work: aeroel__hess_ws(n) doubles when hi - lo - 1 >
- * AEROEL__HESS_NX, else n. */
+ * vectors from a. blocked != 0 (the drivers: when hi - lo - 1 >
+ * AEROEL__HESS_NX) by blocks of reflectors, work: aeroel__hess_ws(n)
+ * doubles; else one reflector at a time, work: n doubles. */
 static void aeroel__form_q(int n, double *a, int lda, int lo, int hi,
-                           const double *tau, double *q, int ldq, double *work)
+                           const double *tau, double *q, int ldq, double *work, int blocked)
 {
     int i, j, k, kb, nr = hi - 1 - lo;   /* reflectors lo..hi-2 */
     for (i = 0; i < n; i++) {
@@ -3648,7 +3649,7 @@ static void aeroel__form_q(int n, double *a, int lda, int lo, int hi,
         r[i] = 1.0;
     }
     k = hi - 2;
-    if (nr > AEROEL__HESS_NX) {
+    if (blocked && nr > 0) {
         /* blocked, as LAPACK's dorghr/dorgqr: blocks of nb reflectors from
          * the last, each applied as I - V T V^T (T as in dlarft) by matrix
          * products to Q(kb+1:hi, kb+1:hi); the first partial block (the
@@ -4132,16 +4133,16 @@ static void aeroel__small_solve(int nb, const double *t, int ldt, double wr,
  * v = Q x overwrites the columns of q (which needs only columns 0..j of Q
  * for column j, so the work proceeds from the right). Every entry of x is
  * kept below xbig = 1e300 / (n max(1, max|t|)), so no sum can overflow.
- * For n - 1 > AEROEL__HESS_NX the vectors x are kept in t (overwriting it)
- * and V = Q X is formed by matrix products at the end. work: 2 n doubles,
- * or (blocked) 66 n + AEROEL__GEMM_WS. */
+ * With blocked != 0 (the drivers: n - 1 > AEROEL__HESS_NX) the vectors x
+ * are kept in t (overwriting it) and V = Q X is formed by matrix products
+ * at the end. work: 2 n doubles, or (blocked) 66 n + AEROEL__GEMM_WS. */
 static void aeroel__schur_vectors(int n, double *t, int ldt,
                                   const double *wr, const double *wi,
-                                  double *q, int ldq, double *work)
+                                  double *q, int ldq, double *work, int blocked)
 {
     const double smlnum = AEROEL__SAFMIN * ((double)n / AEROEL__EPS);
     double *xr = work, *xi = work + n, tmax = 0.0, xbig;
-    int i, j, k, r, blocked = n - 1 > AEROEL__HESS_NX;
+    int i, j, k, r;
     for (i = 0; i < n; i++)
         for (k = i > 0 ? i - 1 : 0; k < n; k++)
             if (fabs(t[(size_t)i * ldt + k]) > tmax) tmax = fabs(t[(size_t)i * ldt + k]);
@@ -4366,12 +4367,12 @@ static int aeroel__eig_core(int n, double *h, double *wr, double *wi, double *v,
     aeroel__balance(n, h, n, &lo, &hi, scale, perm, scaling);
     for (i = 0; i < n; i++) { wr[i] = h[(size_t)i * n + i]; wi[i] = 0.0; }
     aeroel__hessenberg(n, h, n, lo, hi, 1, tau, work);
-    aeroel__form_q(n, h, n, lo, hi, tau, v, ldv, work);
+    aeroel__form_q(n, h, n, lo, hi, tau, v, ldv, work, hi - lo - 1 > AEROEL__HESS_NX);
     st = aeroel__hqr(n, h, n, lo, hi, 1, v, ldv, wr, wi);
     if (st != AEROEL_OK) return st;
 
     /* V = P D Q X */
-    aeroel__schur_vectors(n, h, n, wr, wi, v, ldv, work);
+    aeroel__schur_vectors(n, h, n, wr, wi, v, ldv, work, n - 1 > AEROEL__HESS_NX);
     for (i = lo; i <= hi; i++)
         if (scale[i] != 1.0)
             for (j = 0; j < n; j++) v[(size_t)i * ldv + j] *= scale[i];

@@ -4,6 +4,7 @@
 #   TESTS=build/tests       the library test runner
 #   SWEEP=build/sweep-matrix  the no-spurious sweep matrix, reduced (optional)
 #   SVG=build/svg-check     the SVG writer on degenerate data (optional)
+#   EIGBLK=build/eig-blocked-check  the eigensolver's blocked paths (optional)
 #   THREADS=build/thread-check  concurrent analyses against serial (optional;
 #                           skipped when it could not be built)
 #   FUZZ=build/fuzz-replay  prefix of the fuzz targets' replay runners: every
@@ -29,6 +30,7 @@ suite() {   # name, command...
 suite "library" "$TESTS"
 [ -n "$SWEEP" ] && suite "sweep matrix" "$SWEEP"
 [ -n "$SVG" ] && suite "SVG writer" "$SVG"
+[ -n "$EIGBLK" ] && suite "eigensolver, blocked paths" "$EIGBLK"
 if [ -n "$THREADS" ]; then
     if [ -x "$THREADS" ]; then suite "threads" "$THREADS"; else echo "threads: not built (no pthreads), skipped"; fi
 fi
