@@ -3808,7 +3808,9 @@ static void aeroel__std2x2(double *pa, double *pb, double *pc, double *pd,
 /* Real Schur form of the upper Hessenberg h (zero below the subdiagonal) in
  * the block lo..hi. wantt != 0: the whole h is updated (quasi-triangular T
  * on return); otherwise only the active block, and h holds no Schur form.
- * z != NULL: the transformations are accumulated, z(lo:hi, lo:hi) <- z G.
+ * z != NULL: the transformations are accumulated, Z(lo:hi, lo:hi) <- Z G,
+ * with z holding Z^T (row k of z is column k of Z), so that a reflector
+ * updates contiguous rows of z, like the rows of h from the left.
  * wr, wi receive the eigenvalues of the block. Returns AEROEL_OK or
  * AEROEL_ERR_NOCONV after 30 max(10, hi-lo+1) iterations in all. */
 static int aeroel__hqr(int n, double *h, int ldh, int lo, int hi, int wantt,
@@ -3969,14 +3971,23 @@ static int aeroel__hqr(int n, double *h, int ldh, int lo, int hi, int wantt,
                         p[1] -= sum * t2;
                         p[2] -= sum * t3;
                     }
-                    if (z)
-                        for (j = lo; j <= hi; j++) {
-                            double *p = z + (size_t)j * ldz + k;
-                            double sum = p[0] + v2 * p[1] + v3 * p[2];
-                            p[0] -= sum * t1;
-                            p[1] -= sum * t2;
-                            p[2] -= sum * t3;
+                    if (z) {   /* z holds Z^T: rows k..k+2, as from the left */
+                        double *z0 = z + (size_t)k * ldz, *z1 = z0 + ldz, *z2 = z1 + ldz;
+                        for (j = lo; j < hi; j += 2) {
+                            double a0 = z0[j], a1 = z0[j + 1], b0 = z1[j], b1 = z1[j + 1];
+                            double c0 = z2[j], c1 = z2[j + 1];
+                            double s0 = a0 + v2 * b0 + v3 * c0, s1 = a1 + v2 * b1 + v3 * c1;
+                            z0[j] = a0 - s0 * t1; z0[j + 1] = a1 - s1 * t1;
+                            z1[j] = b0 - s0 * t2; z1[j + 1] = b1 - s1 * t2;
+                            z2[j] = c0 - s0 * t3; z2[j + 1] = c1 - s1 * t3;
                         }
+                        if (j == hi) {
+                            double sum = z0[j] + v2 * z1[j] + v3 * z2[j];
+                            z0[j] -= sum * t1;
+                            z1[j] -= sum * t2;
+                            z2[j] -= sum * t3;
+                        }
+                    }
                 } else {
                     double *r0 = &AEROEL__H(k, 0), *r1 = r0 + ldh;
                     for (j = k; j <= i2; j++) {
@@ -3990,13 +4001,14 @@ static int aeroel__hqr(int n, double *h, int ldh, int lo, int hi, int wantt,
                         p[0] -= sum * t1;
                         p[1] -= sum * t2;
                     }
-                    if (z)
+                    if (z) {
+                        double *z0 = z + (size_t)k * ldz, *z1 = z0 + ldz;
                         for (j = lo; j <= hi; j++) {
-                            double *p = z + (size_t)j * ldz + k;
-                            double sum = p[0] + v2 * p[1];
-                            p[0] -= sum * t1;
-                            p[1] -= sum * t2;
+                            double sum = z0[j] + v2 * z1[j];
+                            z0[j] -= sum * t1;
+                            z1[j] -= sum * t2;
                         }
+                    }
                 }
             }
         }
@@ -4024,12 +4036,14 @@ static int aeroel__hqr(int n, double *h, int ldh, int lo, int hi, int wantt,
                     p[1] = cs * y - sn * x;
                 }
             }
-            if (z)
+            if (z) {
+                double *z0 = z + (size_t)(i - 1) * ldz, *z1 = z0 + ldz;
                 for (j = lo; j <= hi; j++) {
-                    double *p = z + (size_t)j * ldz + i - 1, x = p[0], y = p[1];
-                    p[0] = cs * x + sn * y;
-                    p[1] = cs * y - sn * x;
+                    double x = z0[j], y = z1[j];
+                    z0[j] = cs * x + sn * y;
+                    z1[j] = cs * y - sn * x;
                 }
+            }
         }
         kdefl = 0;
         i = l - 1;
@@ -4348,6 +4362,18 @@ static void aeroel__eig_normalise(int n, double *v, int ldv, const double *wi, i
     if (cplx) v[(size_t)imax * ldv + j + 1] = 0.0;
 }
 
+/* in-place transpose of the n x n a */
+static void aeroel__transpose(int n, double *a, int lda)
+{
+    int i, j;
+    for (i = 0; i < n; i++)
+        for (j = i + 1; j < n; j++) {
+            double t = a[(size_t)i * lda + j];
+            a[(size_t)i * lda + j] = a[(size_t)j * lda + i];
+            a[(size_t)j * lda + i] = t;
+        }
+}
+
 /* workspace of aeroel__eig_core beyond its 2 n (scale, tau) */
 static size_t aeroel__eig_ws(int n)
 {
@@ -4368,7 +4394,9 @@ static int aeroel__eig_core(int n, double *h, double *wr, double *wi, double *v,
     for (i = 0; i < n; i++) { wr[i] = h[(size_t)i * n + i]; wi[i] = 0.0; }
     aeroel__hessenberg(n, h, n, lo, hi, 1, tau, work);
     aeroel__form_q(n, h, n, lo, hi, tau, v, ldv, work, hi - lo - 1 > AEROEL__HESS_NX);
+    aeroel__transpose(n, v, ldv);   /* aeroel__hqr accumulates into Q^T */
     st = aeroel__hqr(n, h, n, lo, hi, 1, v, ldv, wr, wi);
+    aeroel__transpose(n, v, ldv);
     if (st != AEROEL_OK) return st;
 
     /* V = P D Q X */

@@ -162,8 +162,12 @@ static void blocked_vs_unblocked(const char *name, int n, const double *a, int e
     sim_check(n, a, hu, qu, &res, &orth);
     CHECK(res <= 1e-12 && orth <= 1e-12, "%s n = %d: unblocked Q^T A Q - H %.3g, Q^T Q - I %.3g", name, n, res, orth);
     /* the Schur form of the blocked H, then its vectors both ways */
+    aeroel__transpose(n, qb, n);   /* aeroel__hqr accumulates into Q^T */
+    aeroel__transpose(n, qu, n);
     CHECK_STATUS(aeroel__hqr(n, hb, n, 0, n - 1, 1, qb, n, wr, wi), AEROEL_OK);
     CHECK_STATUS(aeroel__hqr(n, hu, n, 0, n - 1, 1, qu, n, wr2, wi2), AEROEL_OK);
+    aeroel__transpose(n, qb, n);
+    aeroel__transpose(n, qu, n);
     d = match(n, wr, wi, wr2, wi2, an);
     CHECK(d <= 1e-10, "%s n = %d: eigenvalues of blocked and unblocked H differ by %.3g ||A||", name, n, d);
     memcpy(t, hb, sizeof(double) * n * n);
