@@ -11,7 +11,8 @@
 
 #define PI 3.14159265358979323846
 
-/* Mazelsky & Drischler (NACA TN-2739) phi_c fits as in MODEL.md:
+/* Mazelsky & Drischler's phi_c fits (NACA TN-2739, 1952; as reproduced in
+   Bisplinghoff, Ashley & Halfman, "Aeroelasticity", 1955):
    a0 - a1 e^{-b1 s} - a2 e^{-b2 s} + a3 e^{-b3 s}, and their response */
 static const double ind_maz[3][8] = {
     {0.5, 1.155, 0.406, 0.0754, 0.249, 0.372, 0.773, 1.890},
@@ -100,7 +101,10 @@ static void test_fit_basics(void)
         CHECK(isnan(aeroel_indicial_eval(&bad, 0, 1.0)), "eval of a malformed fit is NaN");
     }
 
-    TEST_GROUP("indicial: exact values of MODEL.md (0 / s* / inf, 4 digits)");
+    /* the closed forms, tabulated to 4 digits: piston theory at s = 0, Lomax
+       et al. (NACA TR-1077, 1952; [P] Eq. 20-23) at s* = 2M/(1+M), and
+       Prandtl-Glauert at s = inf */
+    TEST_GROUP("indicial: exact values (0 / s* / inf, 4 digits)");
     {
         static const double tab[4][4][3] = { /* M = 0.5..0.8, function, (0, s*, inf) */
             {{1.2732, 0.8488, 1.1547}, {-0.6366, -0.3183, -0.2887}, {0.6366, 0.5305, 0.8660}, {-0.4244, -0.2633, -0.2887}},
@@ -114,7 +118,7 @@ static void test_fit_basics(void)
                 for (i = 0; i < 3; i++) {
                     v = NAN;
                     CHECK_STATUS(aeroel_indicial_exact(m, j, pts[i], &v), AEROEL_OK);
-                    CHECK_ABS(v, tab[im][j][i], 6e-5, "MODEL.md table");
+                    CHECK_ABS(v, tab[im][j][i], 6e-5, "exact value, 4-digit table");
                 }
         }
     }
