@@ -78,11 +78,15 @@ int main(void)
     bad |= table2_row("  shear-rigid", 0.254, 0.068, AEROEL_HOOP_PAPER, 0, SHEAR_RIGID);
     bad |= table2_row("  no bending-twist coupling (a37 = 0)", 0.254, 0.068, AEROEL_HOOP_PAPER, 0, NO_COUPLING);
     bad |= table2_row("  outer dims (mid-line 0.244 x 0.058)", 0.244, 0.058, AEROEL_HOOP_PAPER, 0, AS_IS);
-    printf("  (README.md, section \"Table 2\", explains the difference.)\n\n");
+    printf("  verdict: aeroel is 6-7 %% above the paper and 8-10 %% above Librescu & Na with\n"
+           "  every modelling choice; only the outer dimensions come below. README.md, section\n"
+           "  \"Table 2\", explains the difference.\n\n");
 
     printf("Table 5 wing versus ply angle (paper Fig. 3-4): CAS, L = 14 m, 16 functions per field\n");
-    printf("  %5s  %-20s %-20s %-20s %-20s %11s %11s %11s\n", "theta", "omega_1 (rad/s)",
-           "omega_2", "omega_3", "omega_4", "a33 (N m2)", "a37 (N m2)", "a77 (N m2)");
+    printf("  omega in rad/s, B bending / T torsion / S shear (the largest strain-energy\n"
+           "  share); a33, a37, a77 in N m^2\n");
+    printf("  %5s %10s %10s %10s %10s  %10s %10s %10s\n", "theta", "omega_1", "omega_2", "omega_3",
+           "omega_4", "a33", "a37", "a77");
     for (th = 0; th <= 90; th += 5) {
         aeroel_section sec;
         aeroel_modes md;
@@ -91,10 +95,13 @@ int main(void)
             fprintf(stderr, "structure: Table 5 at %d deg: %s\n", th, aeroel_strerror(s));
             return 1;
         }
-        printf("  %5d ", th);
+        printf("  %5d", th);
         for (k = 0; k < 4; k++)
-            printf(" %9.4f %-10s", md.omega[k], aeroel_mode_name(md.type[k]));
-        printf(" %11.4e %11.4e %11.4e\n", sec.a33, sec.a37, sec.a77);
+            printf(" %8.4f %c", md.omega[k], "BTS"[md.type[k] >= 0 && md.type[k] <= 2 ? md.type[k] : 0]);
+        /* a37 vanishes at 0 and 90 deg; round-off below 1e-12 of sqrt(a33 a77)
+           prints as the 0 it is */
+        printf("  %10.4e %10.4e %10.4e\n", sec.a33,
+               fabs(sec.a37) <= 1e-12 * sqrt(sec.a33 * sec.a77) ? 0.0 : sec.a37, sec.a77);
         aeroel_modes_free(&md);
     }
     return bad;

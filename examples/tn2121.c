@@ -164,11 +164,17 @@ static void analyse(const char *path, int model, int swap, double Mexp, result *
 
 static double pct(double v, double ref) { return 100.0 * (v / ref - 1.0); }
 
-static void cell(double v, double ref, const char *fmt)
+/* "value +pp%" in width w (value printed with fmt, error against ref in
+ * whole percent, never "-0"); "-" when there is no value */
+static void cell(double v, double ref, const char *fmt, int w)
 {
-    if (!(v > 0)) { printf("%14s", "-"); return; }
-    printf(fmt, v);
-    printf(" (%+4.0f%%)", pct(v, ref));
+    char b[48], p[16];
+    long e;
+    if (!(v > 0)) { printf("%*s", w, "-"); return; }
+    e = lround(pct(v, ref));
+    snprintf(p, sizeof p, "%+ld%%", e);
+    snprintf(b, sizeof b, fmt, v);
+    printf("%*s %5s", w - 6, b, p);
 }
 
 /* prints a table; returns the median |f error| in percent (NAN if none) */
@@ -185,29 +191,28 @@ static double table(const char *dir, int model, int swap, int verbose, double *w
     if (verbose) {
         printf("\n%s aerodynamics, stiffness columns read %s:\n", model == AEROEL_AERO_COMPRESSIBLE ? "Compressible" : "Incompressible",
                swap ? "EI first (GJ = second column)" : "GJ first (EI = second column)");
-        printf("%-5s %4s | %5s %14s %14s | %8s | %4s %14s %14s %14s | %-4s | %6s %6s\n", "model", "swp", "M_exp",
-               "M_NACA", "M_paper", direct ? "rho" : "rho*", "f_ex", "f_NACA Hz", "f_paper Hz", "f_aeroel Hz",
-               "mode", "f_b1", "f_t1");
+        printf("%-4s %3s | %5s %11s %11s | %6s | %4s %11s %11s %11s | %-4s\n", "wing", "swp", "M_exp",
+               "M_NACA", "M_paper", direct ? "rho" : "rho*", "f_ex", "f_NACA", "f_paper", "f_aeroel", "mode");
     }
     for (i = 0; i < NW; i++) {
         const result *r = &res[i];
         if (verbose) {
-            printf("%-5d %4.0f | %5.2f ", i + 1, 0.0 + (i == 0 || i == 1 ? 0 : i == 2 || i == 5 || i == 8 ? 15 : i == 4 || i == 10 ? 30 : i == 6 || i == 7 || i == 9 ? 60 : 45),
+            printf("%-4d %3.0f | %5.2f ", i + 1, 0.0 + (i == 0 || i == 1 ? 0 : i == 2 || i == 5 || i == 8 ? 15 : i == 4 || i == 10 ? 30 : i == 6 || i == 7 || i == 9 ? 60 : 45),
                    t4[i][0]);
-            cell(t4[i][1], t4[i][0], "%6.3f");
+            cell(t4[i][1], t4[i][0], "%.3f", 11);
             printf(" ");
-            cell(t4[i][2], t4[i][0], "%6.3f");
+            cell(t4[i][2], t4[i][0], "%.3f", 11);
             printf(" | ");
-            if (r->ok) printf("%8.4f", r->rho); else printf("%8s", "-");
+            if (r->ok) printf("%6.3f", r->rho); else printf("%6s", "-");
             printf(" | %4.0f ", t4[i][3]);
-            cell(t4[i][4], t4[i][3], "%6.1f");
+            cell(t4[i][4], t4[i][3], "%.1f", 11);
             printf(" ");
-            cell(t4[i][5], t4[i][3], "%6.1f");
+            cell(t4[i][5], t4[i][3], "%.1f", 11);
             printf(" ");
-            if (r->ok) cell(r->fhz, t4[i][3], "%6.1f"); else printf("%14s", "-");
-            printf(" | %-4s | %6.1f %6.1f", r->code, r->fb1, r->ft1);
-            if (r->direct && r->ok) printf("  M_f = %.3f (%+.0f%%)", r->mach, pct(r->mach, t4[i][0]));
-            if (r->why[0]) printf("  [%s]", r->why);
+            if (r->ok) cell(r->fhz, t4[i][3], "%.1f", 11); else printf("%11s", "-");
+            printf(" | %-4s", r->code);
+            if (r->direct && r->ok) printf("  M_f = %.3f (%+ld%%)", r->mach, lround(pct(r->mach, t4[i][0])));
+            if (r->why[0]) printf("\n     [%s]", r->why);
             printf("\n");
         }
         if (r->ok) errs[n++] = fabs(pct(r->fhz, t4[i][3]));
@@ -220,9 +225,13 @@ static double table(const char *dir, int model, int swap, int verbose, double *w
 #define MED(a, k) ((k) ? ((k) % 2 ? (a)[(k) / 2] : 0.5 * ((a)[(k) / 2 - 1] + (a)[(k) / 2])) : NAN)
     *worst = n ? errs[n - 1] : NAN;
     if (verbose) {
-        printf("summary: |f_f error| vs experiment: aeroel median %.1f %%, largest %.1f %% (%d of %d wings); "
-               "paper median %.1f %%, largest %.1f %%; NACA analysis median %.1f %%, largest %.1f %% (%d wings)\n",
+        printf("|f_f error| vs experiment, median and largest: aeroel %.1f %%, %.1f %% (%d of %d wings);\n"
+               "  the paper %.1f %%, %.1f %%; NACA's analysis %.1f %%, %.1f %% (%d wings)\n",
                MED(errs, n), *worst, n, NW, MED(ep, np), ep[np - 1], MED(en, nn), en[nn - 1], nn);
+        printf("verdict: at the density that puts aeroel's boundary at the measured Mach number,\n"
+               "  its flutter frequency is within %.0f %% of experiment on half the wings; the\n"
+               "  Mach number is matched by construction, so this table checks frequencies and\n"
+               "  plausible densities, not the flutter speed itself.\n", MED(errs, n));
     }
     return n == NW ? MED(errs, n) : (n ? MED(errs, n) : NAN);
 #undef MED
@@ -259,7 +268,10 @@ int main(int argc, char **argv)
            "flutter boundary at the measured Mach number M_exp; f_aeroel is aeroel's flutter\n"
            "frequency there. M is matched by construction: compare frequencies, and judge rho*\n"
            "(the tunnel ran air below atmospheric density). Errors are against experiment.\n"
-           "f_b1, f_t1: aeroel's first bending and torsion natural frequencies (Hz).\n",
+           "Frequencies in Hz; swp: sweep (deg); the error of a Mach number or frequency\n"
+           "beside it, in %% of experiment. mode: BD / TD bending- / torsion-dominant flutter\n"
+           "with frequency coalescence, PB / PT without, DB / DT divergence (bending slope /\n"
+           "twist), - none.\n",
            AEROEL_VERSION_MAJOR, AEROEL_VERSION_MINOR, AEROEL_VERSION_PATCH);
     for (j = 0; j < nm; j++) {
         double wA, wB, mA, mB;
@@ -282,6 +294,13 @@ int main(int argc, char **argv)
             printf("  -> the %s reading fits better (plausible densities first,\n"
                    "     then the median frequency error).\n",
                    gjfirst ? "GJ-first (EI = second column)" : "EI-first (GJ = second column)");
+        }
+        if (j == 0 && !quick) {   /* the same for either aerodynamic model */
+            printf("\naeroel's first bending and torsion natural frequencies (Hz):\n"
+                   "wing | GJ first: f_b1   f_t1 | EI first: f_b1   f_t1\n");
+            for (i = 0; i < NW; i++)
+                printf("%-4d |         %6.1f %6.1f |         %6.1f %6.1f\n", i + 1, resA[i].fb1, resA[i].ft1,
+                       resB[i].fb1, resB[i].ft1);
         }
     }
     return 0;
