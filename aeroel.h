@@ -152,6 +152,12 @@
  *                       hardening: plausible ranges, no Inf/NaN with OK,
  *                       eigensolvers safe at the ends of the exponent range
  *                       (trace test, eigenvector refinement), iteration caps
+ *   0.4.0 (2026-12-15)  aeroel_error: st.error and ae.error name the input a
+ *                       call refused and why; aeroel_check_* validators;
+ *                       the semichord given twice must agree; *_default()
+ *                       initialisers, aeroel_instability_name; blocked
+ *                       Hessenberg reduction, Q and back-transform above
+ *                       n = 96; aeroel_section.semichord
  *
  * The licence (MIT) is at the end of this file.
  */
