@@ -863,6 +863,10 @@ typedef struct aeroel_initial {
 typedef int (*aeroel_forces_fn)(void *user, double t, int ndof, double *Q);
 typedef int (*aeroel_load_fn)(void *user, double t, double z, double *lift, double *torque);
 typedef int (*aeroel_gust_fn)(void *user, double t, double z, double *wg, double *wg_t);
+/* Progress: called at every sample time t with the fraction of the run done
+ * (0 .. 1); the same convention (0: go on, > 0: stop with that code), so a
+ * long run can show progress or be cancelled. */
+typedef int (*aeroel_progress_fn)(void *user, double t, double fraction);
 
 typedef struct aeroel_response_options {
     double duration;        /* s, > 0 (required) */
@@ -878,6 +882,7 @@ typedef struct aeroel_response_options {
     aeroel_forces_fn forces;/* any of the three may be NULL */
     aeroel_load_fn load;
     aeroel_gust_fn gust;
+    aeroel_progress_fn progress;  /* may be NULL */
     void *user;             /* passed to the callbacks */
 } aeroel_response_options;
 
@@ -1054,6 +1059,15 @@ static int aeroel__err_finish(aeroel_error *err, int status, const char *functio
 {
     if (!err) return status;
     if (status == AEROEL_OK) { aeroel__err_clear(err); return status; }
+    if (status > 0) {           /* a callback's own code */
+        char rule[160] = "", num[32];
+        snprintf(num, sizeof num, "%d", status);
+        aeroel__cat(rule, sizeof rule, function);
+        aeroel__cat(rule, sizeof rule, ": stopped by a callback, which returned ");
+        aeroel__cat(rule, sizeof rule, num);
+        aeroel__fail(err, status, NULL, NULL, 0, 0.0, rule);
+        return status;
+    }
     if (err->status == AEROEL_OK) {
         char rule[256] = "";
         aeroel__cat(rule, sizeof rule, function);
@@ -6707,6 +6721,9 @@ static int aeroel__response(aeroel_aeroelastic *ae, const aeroel_flow *flow,
             if (ks < need) aeroel__resp_record(&w, out, ks, t0, X, vals);
             ks++;
             res->nsamples = ks;
+            if (opt->progress &&
+                (s_ = opt->progress(opt->user, t0, res->nsteps > 0 ? (double)step / res->nsteps : 1.0)) != 0)
+                goto done;
         }
         if (step == res->nsteps) break;
         if (w.forced) {

@@ -9,6 +9,11 @@
  * Run "aeroel --help" for the wing-file format and the defaults.
  * Build: cc -std=c99 -O2 -Wall -Wextra -pedantic -I. examples/aeroel.c -o build/aeroel -lm
  */
+#if defined(__unix__) || defined(__APPLE__)
+#define _POSIX_C_SOURCE 200112L     /* isatty, fileno: progress on a terminal */
+#include <unistd.h>
+#define CLI_HAVE_ISATTY 1
+#endif
 #define AEROEL_IMPLEMENTATION
 #include "aeroel.h"
 #include "aeroel_cli.h"
@@ -833,6 +838,20 @@ int main(int argc, char **argv)
     return r;
 }
 
+/* response progress on stderr, in whole percent, when it is a terminal */
+static int show_progress(void *user, double t, double fraction)
+{
+    int *last = (int *)user, pc = (int)(100.0 * fraction);
+    (void)t;
+    if (pc != *last) {
+        fprintf(stderr, "\rresponse: %3d %%", pc);
+        if (pc >= 100) fprintf(stderr, "\r              \r");
+        fflush(stderr);
+        *last = pc;
+    }
+    return 0;
+}
+
 /* the peak of |channel| and its time */
 static double peak_of(int n, const double *t, const double *v, int ch, double *tp)
 {
@@ -889,7 +908,7 @@ static int cmd_response(const opts *o, const cli_wing *w, cli_model *m)
     aeroel_response_result res;
     const aeroel_structure *st = &m->st;
     double *buf = NULL, zt;
-    int nd = st->ndof, s, mode = 0, kind = 0, k;
+    int nd = st->ndof, s, mode = 0, kind = 0, k, progress_pc = -1;
     if (!o->has_mach) return usage("response needs --mach M%s", "");
     if (!o->has_time) return usage("response needs --time T (s)%s", "");
     if ((s = check_mach("--mach", o->mach, m->wing.model)) != 0) return s;
@@ -931,6 +950,9 @@ static int cmd_response(const opts *o, const cli_wing *w, cli_model *m)
     ro.duration = o->time;
     ro.step = o->has_dt ? o->dt : 0.0;
     ro.sample_interval = o->time / 4000.0;     /* at most 4001 samples */
+#ifdef CLI_HAVE_ISATTY
+    if (isatty(fileno(stderr))) { ro.progress = show_progress; ro.user = &progress_pc; }
+#endif
     if (ro.step > ro.sample_interval) ro.sample_interval = ro.step;
     s = aeroel_response_plan(&ae, &fl, &ro, &res);
     if (s == AEROEL_ERR_RANGE && o->has_dt) {

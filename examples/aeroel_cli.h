@@ -305,7 +305,7 @@ CLI_FN int cli_parse_text(cli_wing *w, const char *file, char *text, long size)
     while (pos < size) {
         char *s = text + pos, *nl, *eq, *key, *val;
         long len;
-        nl = memchr(s, '\n', (size_t)(size - pos));
+        nl = (char *)memchr(s, '\n', (size_t)(size - pos));
         len = nl ? (long)(nl - s) : size - pos;
         line++;
         if (len > CLI_MAX_LINE) return cli_error(file, line, "-", "line longer than %d characters", CLI_MAX_LINE);

@@ -31,6 +31,10 @@ for build in "gcc -std=c99 -x c" "g++ -std=c++11 -x c++" "clang -std=c99 -x c" "
     try "manual example: $build" $build -Wall -Wextra -pedantic -Werror -O2 -I. examples/manual.c -o "$T/manual" -lm
     try "manual example ($1) prints the manual's line" sh -c "'$T/manual' | grep -qx 'flutter at 137.6 m\/s, 70.0 rad\/s (TD)'"
 done
+# the command-line driver as C++ too (an embedding engineer may start from it)
+if command -v g++ > /dev/null; then
+    try "driver as C++ (g++)" g++ -x c++ -std=c++11 -Wall -Wextra -pedantic -Werror -O1 -I. examples/aeroel.c -o "$T/drv" -lm
+fi
 if command -v nm > /dev/null && cc -std=c99 -O2 -I. -c "$T/a.c" -o "$T/a.o" 2> /dev/null; then
     w=$(nm "$T/a.o" | awk '$2 ~ /^[BbDd]$/ {print $3}' | tr '\n' ' ')
     try "no writable global state ($w)" test -z "$w"

@@ -513,6 +513,22 @@ static int const_lift(void *user, double t, double z, double *lift, double *torq
     tl->calls++;
     return 0;
 }
+typedef struct progress_log {
+    int calls, monotone;
+    double first, last, stop_at;    /* stop_at > 0: return 9 from there */
+} progress_log;
+
+static int progress_note(void *user, double t, double fraction)
+{
+    progress_log *p = (progress_log *)user;
+    (void)t;
+    if (p->calls == 0) { p->first = fraction; p->monotone = 1; }
+    else if (!(fraction > p->last)) p->monotone = 0;
+    p->last = fraction;
+    p->calls++;
+    return p->stop_at > 0.0 && fraction >= p->stop_at ? 9 : 0;
+}
+
 static int gen_force(void *user, double t, int ndof, double *Q)
 {
     (void)user; (void)t; (void)ndof; (void)Q;
@@ -552,6 +568,26 @@ static void test_excitation(void)
     memset(&out, 0, sizeof out);
     out.nstation = 1; out.z = &zt; out.capacity = nsamp; out.time = tt; out.values = vals;
     CHECK_STATUS(aeroel_response(&w.ae, &f, NULL, &o, &out, &res), 7);
+    CHECK(strstr(w.ae.error.message, "stopped by a callback, which returned 7") != NULL,
+          "ae.error says a callback stopped it ('%s')", w.ae.error.message);
+    /* progress: once per sample, fractions rising from 0 to exactly 1; a
+       nonzero return cancels the run there (after half of it) */
+    {
+        progress_log pl;
+        memset(&pl, 0, sizeof pl);
+        o.forces = NULL; o.progress = progress_note; o.user = &pl;
+        o.duration = 1.0; o.sample_interval = 0.01;
+        CHECK_STATUS(aeroel_response(&w.ae, &f, NULL, &o, &out, &res), AEROEL_OK);
+        CHECK(pl.calls == res.nsamples && pl.first == 0.0 && pl.last == 1.0 && pl.monotone,
+              "progress at every sample, 0 .. 1 rising (%d calls, %d samples, %g .. %g)", pl.calls,
+              res.nsamples, pl.first, pl.last);
+        memset(&pl, 0, sizeof pl);
+        pl.stop_at = 0.5;
+        CHECK_STATUS(aeroel_response(&w.ae, &f, NULL, &o, &out, &res), 9);
+        CHECK(pl.last >= 0.5 && pl.last < 0.52 && res.nsamples == pl.calls,
+              "cancelled at half the run, with the samples so far (%d, fraction %g)", res.nsamples,
+              pl.last);
+    }
     free(tt);
     rwing_close(&w);
 }
