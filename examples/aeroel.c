@@ -161,7 +161,10 @@ static void help_command(const char *cmd)
                "stdout, which then gets the CSV only) writes the data:\n"
                "  mach,speed,mode,sigma,omega_rad_s,zeta\n"
                "sigma, omega: real (1/s) and imaginary (rad/s) parts of the eigenvalue;\n"
-               "zeta = -sigma/|lambda|. --svg writes the V-g and V-omega diagrams.\n"
+               "zeta = -sigma/|lambda| (the CSV; > 0 stable). --svg writes the V-g and\n"
+               "V-omega diagrams with the textbook damping g = 2 sigma/|lambda| = -2 zeta\n"
+               "(> 0 unstable), the branches named, the flutter point and the divergence\n"
+               "speed marked.\n"
                "The branches are followed from near zero airspeed (M = 0.01), whatever M0.\n"
                "Mode 0 rows, when the wing diverges: the root that becomes divergence (real\n"
                "below it, often born as an aerodynamic lag root; sigma crosses zero at the\n"
@@ -627,37 +630,6 @@ static int cmd_divergence(const opts *o, const cli_wing *w, cli_model *m)
 }
 
 /* --------------------------------------------------------------- vg --- */
-static int write_vg_svg(const char *path, const char *title, int nm, int nk, const double *speed,
-                        const double *zeta, const double *freq)
-{
-    FILE *f = fopen(path, "w");
-    cli_series *s;
-    char (*names)[32];
-    int k;
-    if (!f) { fprintf(stderr, "%s: --svg: cannot write '%s'\n", prog, cli_show(path)); return 1; }
-    s = (cli_series *)calloc((size_t)nk, sizeof *s);
-    names = (char (*)[32])calloc((size_t)nk, sizeof *names);
-    if (!s || !names) { fclose(f); free(s); free(names); return 1; }
-    cli_svg_begin(f, 900, 460);
-    for (k = 0; k < nk; k++) {
-        snprintf(names[k], sizeof names[k], "mode %d", k + 1);
-        s[k].name = names[k];
-        s[k].n = nm;
-        s[k].x = speed;
-        s[k].y = zeta + k;
-        s[k].stride = nk;
-        s[k].dots = nm < 30 ? 2 : 0;
-    }
-    cli_svg_panel(f, 0, 0, 450, 460, title, "speed U (m/s)", "damping ratio zeta = -sigma/|lambda|", nk, s, NAN,
-                  NAN, 0.0);
-    for (k = 0; k < nk; k++) s[k].y = freq + k;
-    cli_svg_panel(f, 450, 0, 450, 460, "V-omega", "speed U (m/s)", "frequency omega (rad/s)", nk, s, NAN, NAN, NAN);
-    cli_svg_end(f);
-    free(s);
-    free(names);
-    if (fclose(f) != 0) { fprintf(stderr, "%s: --svg: error writing '%s'\n", prog, cli_show(path)); return 1; }
-    return 0;
-}
 
 /* --csv FILE / -o FILE: where the data go (NULL: nowhere, "-": stdout) */
 static int open_csv(const opts *o, FILE **f)
@@ -701,59 +673,146 @@ static int first_crossing(int n, const double *mach, const double *re, int strid
     return -1;
 }
 
-/* the terminal's summary of a V-g run: each branch named by its natural
- * mode's character (B1, T1, B2 ...), where its damping first crosses zero
- * (interpolated between the points), and the divergence root */
-static void vg_summary(const opts *o, const cli_wing *w, const cli_model *m, int n, int nk,
-                       const double *mach, const double *spd, const double *sig, const double *om,
-                       const double *ds)
+/* what a V-g run shows, found once for the summary and the plot: each
+ * branch's name (B1, T1, B2 ... by its natural mode's strain energy) and
+ * where its damping first crosses zero (interpolated between the points),
+ * the divergence root's crossing, and which comes first */
+typedef struct vg_findings {
+    char (*name)[16];           /* nk names */
+    double *mc, *wc;            /* per branch: crossing M (INFINITY: none;
+                                   the first point: unstable from the start)
+                                   and its frequency */
+    double *wn;                 /* the natural mode's frequency (rad/s) */
+    int *at;                    /* sample index after the crossing, -1 none */
+    double md;                  /* divergence root's crossing M, or INFINITY */
+    int first;                  /* branch of the first instability, -2
+                                   divergence, -1 none */
+    double mfirst;
+} vg_findings;
+
+static void vg_find(const cli_model *m, int n, int nk, const double *mach, const double *sig,
+                    const double *om, const double *ds, vg_findings *v)
 {
     aeroel_modes md;
     int k, count[3] = {0, 0, 0}, have_md = aeroel_modes_compute(&m->st, &md) == AEROEL_OK;
-    int first = -1;
-    char firstname[16] = "";
-    double mfirst = INFINITY, mc;
+    v->first = -1;
+    v->mfirst = INFINITY;
+    for (k = 0; k < nk; k++) {
+        int t = have_md ? md.type[k] : -1, i;
+        double mc;
+        snprintf(v->name[k], sizeof v->name[k], "mode %d", k + 1);
+        v->wn[k] = have_md ? md.omega[k] : om[k];
+        if (t >= 0 && t <= 2) snprintf(v->name[k], sizeof v->name[k], "%c%d", "BTS"[t], ++count[t] % 1000);
+        i = first_crossing(n, mach, sig + k, nk, &mc);
+        v->at[k] = i;
+        v->mc[k] = i < 0 ? INFINITY : mc;
+        v->wc[k] = NAN;
+        if (i == 0) v->wc[k] = om[k];
+        else if (i > 0) {   /* the frequency interpolated like M */
+            double u = (mc - mach[i - 1]) / (mach[i] - mach[i - 1]);
+            v->wc[k] = om[(size_t)(i - 1) * nk + k] + u * (om[(size_t)i * nk + k] - om[(size_t)(i - 1) * nk + k]);
+        }
+        if (i >= 0 && mc < v->mfirst) { v->mfirst = mc; v->first = k; }
+    }
+    v->md = first_crossing(n, mach, ds, 1, &v->md) >= 0 ? v->md : INFINITY;
+    if (v->md < v->mfirst) { v->mfirst = v->md; v->first = -2; }
+    if (have_md) aeroel_modes_free(&md);
+}
+
+/* the terminal's summary of a V-g run */
+static void vg_summary(const opts *o, const cli_wing *w, const cli_model *m, int n, int nk,
+                       const double *mach, const double *spd, const double *sig, const double *om,
+                       const vg_findings *v)
+{
+    int k;
     printf("vg: %s, %s\n", cli_show(w->file), cli_aero_name(m->wing.model));
     printf("  M %g .. %g (%.4g .. %.4g m/s), %d points, %d branches\n", mach[0], mach[n - 1], spd[0],
            spd[n - 1], n, nk);
     for (k = 0; k < nk; k++) {
-        char name[16] = "?";
-        int t = have_md ? md.type[k] : -1, i;
-        if (t >= 0 && t <= 2) snprintf(name, sizeof name, "%c%d", "BTS"[t], ++count[t]);
-        i = first_crossing(n, mach, sig + k, nk, &mc);
-        if (i < 0) {
+        if (v->at[k] < 0) {
             double zmin = INFINITY, mz = 0.0;
             int j;
             for (j = 0; j < n; j++) {
                 double sg = sig[(size_t)j * nk + k], wv = om[(size_t)j * nk + k], mag = hypot(sg, wv);
                 if (mag > 0.0 && -sg / mag < zmin) { zmin = -sg / mag; mz = mach[j]; }
             }
-            printf("  %-3s (mode %d, %.4g rad/s): stable, least damping zeta %.3g at M %g\n", name,
-                   k + 1, have_md ? md.omega[k] : om[k], zmin, mz);
-        } else if (i == 0) {
-            printf("  %-3s (mode %d): unstable at the first point, M %g: check the input\n", name, k + 1,
-                   mach[0]);
-            if (mc < mfirst) { mfirst = mc; first = k; memcpy(firstname, name, sizeof name); }
+            printf("  %-3s (mode %d, %.4g rad/s): stable, least damping zeta %.3g at M %g\n", v->name[k],
+                   k + 1, v->wn[k], zmin, mz);
+        } else if (v->at[k] == 0) {
+            printf("  %-3s (mode %d): unstable at the first point, M %g: check the input\n", v->name[k],
+                   k + 1, mach[0]);
         } else {
-            printf("  %-3s (mode %d, %.4g rad/s): flutter near M %.4g (%.4g m/s), %.4g rad/s\n", name,
-                   k + 1, have_md ? md.omega[k] : om[k], mc, mc * m->speed_of_sound,
-                   om[(size_t)i * nk + k]);
-            if (mc < mfirst) { mfirst = mc; first = k; memcpy(firstname, name, sizeof name); }
+            printf("  %-3s (mode %d, %.4g rad/s): flutter near M %.4g (%.4g m/s), %.4g rad/s\n",
+                   v->name[k], k + 1, v->wn[k], v->mc[k], v->mc[k] * m->speed_of_sound, v->wc[k]);
         }
     }
-    if (first_crossing(n, mach, ds, 1, &mc) >= 0) {
-        printf("  divergence root: crosses zero near M %.4g (%.4g m/s)\n", mc, mc * m->speed_of_sound);
-        if (mc < mfirst) { mfirst = mc; first = -2; }
-    } else {
+    if (v->md < INFINITY)
+        printf("  divergence root: crosses zero near M %.4g (%.4g m/s)\n", v->md, v->md * m->speed_of_sound);
+    else
         printf("  divergence root: no crossing in this range\n");
-    }
-    if (first == -1) printf("  first instability: none in this range\n");
-    else if (first == -2) printf("  first instability: divergence near M %.4g\n", mfirst);
-    else printf("  first instability: flutter of %s near M %.4g\n", firstname, mfirst);
+    if (v->first == -1) printf("  first instability: none in this range\n");
+    else if (v->first == -2) printf("  first instability: divergence near M %.4g\n", v->mfirst);
+    else printf("  first instability: flutter of %s near M %.4g\n", v->name[v->first], v->mfirst);
     printf("  (interpolated between points; 'aeroel flutter' refines the boundary)\n");
     if (o->csv) printf("  csv: %s\n", cli_show(o->csv));
     else printf("  the data: --csv FILE (or -o FILE; - for stdout)\n");
-    if (have_md) aeroel_modes_free(&md);
+}
+
+/* vg --svg: V-g (damping g = 2 sigma / |lambda|, the textbook sign:
+ * positive is unstable) and V-omega, branches named B1, T1 ..., the first
+ * flutter point and the divergence speed marked; one legend below both
+ * panels, where it covers no data */
+static int write_vg_svg(const char *path, const char *title, int nm, int nk, const double *speed,
+                        const double *gdamp, const double *freq, const vg_findings *v, double sound)
+{
+    FILE *f = fopen(path, "w");
+    cli_series *s;
+    const char **names;
+    double fx[1], fy[1], fw[1], dx[1], dy[1];
+    char fname[64], dname[64];
+    int k, ns = nk, fk = -1;
+    if (!f) { fprintf(stderr, "%s: --svg: cannot write '%s'\n", prog, cli_show(path)); return 1; }
+    s = (cli_series *)calloc((size_t)nk + 2, sizeof *s);
+    names = (const char **)calloc((size_t)nk + 2, sizeof *names);
+    if (!s || !names) { fclose(f); free(s); free(names); return 1; }
+    for (k = 0; k < nk; k++) {
+        names[k] = v->name[k];
+        s[k].name = "";
+        s[k].n = nm;
+        s[k].x = speed;
+        s[k].y = gdamp + k;
+        s[k].stride = nk;
+        s[k].dots = nm < 30 ? 2 : 0;
+    }
+    if (v->first >= 0 && v->at[v->first] > 0) {   /* the flutter point */
+        fx[0] = v->mfirst * sound; fy[0] = 0.0; fw[0] = v->wc[v->first];
+        snprintf(fname, sizeof fname, "flutter of %s, %.4g m/s, %.4g rad/s", v->name[v->first], fx[0], fw[0]);
+        names[ns] = fname;
+        s[ns].name = ""; s[ns].n = 1; s[ns].x = fx; s[ns].y = fy; s[ns].stride = 1;
+        s[ns].dots = 3; s[ns].colour = 10;
+        fk = ns++;
+    }
+    if (v->md < INFINITY) {                        /* the divergence speed */
+        dx[0] = v->md * sound; dy[0] = 0.0;
+        snprintf(dname, sizeof dname, "divergence, %.4g m/s", dx[0]);
+        names[ns] = dname;
+        s[ns].name = ""; s[ns].n = 1; s[ns].x = dx; s[ns].y = dy; s[ns].stride = 1;
+        s[ns].dots = 3; s[ns].colour = 9;
+        ns++;
+    }
+    cli_svg_begin(f, 900, 500);
+    cli_svg_panel(f, 0, 0, 450, 460, title, "speed U (m/s)", "damping g = 2 sigma/|lambda| (> 0 unstable)",
+                  ns, s, NAN, NAN, 0.0);
+    for (k = 0; k < nk; k++) s[k].y = freq + k;
+    if (fk >= 0) s[fk].y = fw;                     /* the flutter frequency */
+    cli_svg_panel(f, 450, 0, 450, 460, "V-omega", "speed U (m/s)", "frequency omega (rad/s)", ns, s, NAN, NAN,
+                  NAN);
+    cli_svg_legend_row(f, 70.0, 480.0, 815.0, ns, s, names);
+    cli_svg_end(f);
+    free(s);
+    free(names);
+    if (fclose(f) != 0) { fprintf(stderr, "%s: --svg: error writing '%s'\n", prog, cli_show(path)); return 1; }
+    return 0;
 }
 
 static int cmd_vg(const opts *o, const cli_wing *w, cli_model *m)
@@ -802,12 +861,29 @@ static int cmd_vg(const opts *o, const cli_wing *w, cli_model *m)
         }
     }
     if ((s = close_csv(o, csv)) != 0) { free(mach); return s; }
-    if (!o->csv || strcmp(o->csv, "-") != 0) vg_summary(o, w, m, n, nk, mach, spd, sig, om, ds);
-    if (o->svg) {
-        char title[160];
-        snprintf(title, sizeof title, "V-g: %.100s (%s)", w->file, cli_aero_name(m->wing.model));
-        s = write_vg_svg(o->svg, title, n, nk, spd, zeta, om);
-    } else s = 0;
+    {
+        vg_findings v;
+        v.name = (char (*)[16])malloc(sizeof *v.name * (size_t)nk);
+        v.mc = (double *)malloc(sizeof(double) * 3 * (size_t)nk);
+        v.at = (int *)malloc(sizeof(int) * (size_t)nk);
+        if (!v.name || !v.mc || !v.at) {
+            free(v.name); free(v.mc); free(v.at); free(mach);
+            fprintf(stderr, "%s: out of memory\n", prog);
+            return 1;
+        }
+        v.wc = v.mc + nk;
+        v.wn = v.wc + nk;
+        vg_find(m, n, nk, mach, sig, om, ds, &v);
+        if (!o->csv || strcmp(o->csv, "-") != 0) vg_summary(o, w, m, n, nk, mach, spd, sig, om, &v);
+        s = 0;
+        if (o->svg) {
+            char title[160];
+            for (i = 0; i < n * nk; i++) zeta[i] = -2.0 * zeta[i];   /* g = 2 sigma / |lambda| */
+            snprintf(title, sizeof title, "V-g: %.100s (%s)", w->file, cli_aero_name(m->wing.model));
+            s = write_vg_svg(o->svg, title, n, nk, spd, zeta, om, &v, m->speed_of_sound);
+        }
+        free(v.name); free(v.mc); free(v.at);
+    }
     free(mach);
     return s;
 }

@@ -618,7 +618,8 @@ typedef struct cli_series {
     int n;
     const double *x, *y;
     int stride;         /* of y (1 = contiguous) */
-    int dots;           /* 1: markers only, 2: line and markers */
+    int dots;           /* 1: markers only, 2: line and markers, 3: one large
+                           open marker per point (a marked result) */
     int colour;         /* 0: by position; c > 0: palette entry c - 1 */
 } cli_series;
 
@@ -657,6 +658,31 @@ CLI_FN void cli_svg_begin(FILE *f, int width, int height)
 
 CLI_FN void cli_svg_end(FILE *f) { fputs("</svg>\n", f); }
 
+/* A legend in rows below the panels (for panels drawn with empty series
+ * names, so that it covers no data): entries from (x, y), wrapping at width
+ * w; the colours as cli_svg_panel gives them. */
+CLI_FN void cli_svg_legend_row(FILE *f, double x, double y, double w, int ns, const cli_series *s,
+                               const char *const *names)
+{
+    double cx = x, cy = y;
+    int i;
+    for (i = 0; i < ns; i++) {
+        const char *col = s[i].colour > 0 ? cli_colours[(s[i].colour - 1) % 10] : cli_colours[i % 10];
+        double ew = 40.0 + 7.2 * (double)strlen(names[i]);
+        if (cx + ew > x + w && cx > x) { cx = x; cy += 18.0; }
+        if (s[i].dots == 3)
+            fprintf(f, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"6\" fill=\"none\" stroke=\"%s\" stroke-width=\"2.5\"/>",
+                    cx + 11, cy - 4, col);
+        else
+            fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" stroke-width=\"3\"/>",
+                    cx, cy - 4, cx + 22, cy - 4, col);
+        fprintf(f, "<text x=\"%.1f\" y=\"%.1f\">", cx + 28, cy);
+        cli_xml_text(f, names[i]);
+        fputs("</text>\n", f);
+        cx += ew;
+    }
+}
+
 /* One panel at (px, py) of size (pw, ph). ymin/ymax NAN = automatic. */
 CLI_FN void cli_svg_panel(FILE *f, double px, double py, double pw, double ph, const char *title,
                           const char *xlabel, const char *ylabel, int ns, const cli_series *s,
@@ -664,7 +690,7 @@ CLI_FN void cli_svg_panel(FILE *f, double px, double py, double pw, double ph, c
 {
     double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY, step, ystep, t;
     double L = px + 70, R = px + pw - 15, T = py + 30, B = py + ph - 50, lw, lh, lx0 = 0.0, ly0 = 0.0;
-    int i, j, any = 0, it, nt;
+    int i, j, any = 0, it, nt, legi = 0;
     for (i = 0; i < ns; i++)
         for (j = 0; j < s[i].n; j++) {
             double xv = s[i].x[j], yv = s[i].y[(size_t)j * (s[i].stride ? s[i].stride : 1)];
@@ -726,17 +752,21 @@ CLI_FN void cli_svg_panel(FILE *f, double px, double py, double pw, double ph, c
             px + 18, 0.5 * (T + B), px + 18, 0.5 * (T + B));
     cli_xml_text(f, ylabel);
     fputs("</text>\n", f);
-    {   /* the legend goes where it covers the fewest data points */
+    {   /* the legend (the series with a non-empty name) goes where it covers
+           the fewest data points, of nine places */
         size_t wmax = 0;
         double best = INFINITY;
-        int c;
+        int c, nleg = 0;
         for (i = 0; i < ns; i++)
-            if (s[i].name && strlen(s[i].name) > wmax) wmax = strlen(s[i].name);
+            if (s[i].name && s[i].name[0]) {
+                nleg++;
+                if (strlen(s[i].name) > wmax) wmax = strlen(s[i].name);
+            }
         lw = 40.0 + 7.2 * (double)wmax;
-        lh = 17.0 * ns + 4.0;
-        for (c = 0; c < 6; c++) {   /* top, bottom, middle; right, left */
-            double bx = c & 1 ? L + 10.0 : R - lw - 10.0, n = 0.0;
-            double by = c < 2 ? T + 2.0 : c < 4 ? B - lh - 4.0 : 0.5 * (T + B - lh);
+        lh = 17.0 * nleg + 4.0;
+        for (c = 0; c < 9; c++) {   /* right, left, centre; top, bottom, middle */
+            double bx = c % 3 == 0 ? R - lw - 10.0 : c % 3 == 1 ? L + 10.0 : 0.5 * (L + R - lw), n = 0.0;
+            double by = c < 3 ? T + 2.0 : c < 6 ? B - lh - 4.0 : 0.5 * (T + B - lh);
             for (i = 0; i < ns; i++)
                 for (j = 0; j < s[i].n; j++) {
                     double xv = s[i].x[j], yv = s[i].y[(size_t)j * (s[i].stride ? s[i].stride : 1)], X, Y;
@@ -760,10 +790,10 @@ CLI_FN void cli_svg_panel(FILE *f, double px, double py, double pw, double ph, c
     for (i = 0; i < ns; i++) {
         const char *col = s[i].colour > 0 ? cli_colours[(s[i].colour - 1) % 10] : cli_colours[i % 10];
         int pen = 0, st = s[i].stride ? s[i].stride : 1;
-        fprintf(f, "<g class=\"series\" data-name=\"");
+        fprintf(f, "<g class=\"%s\" data-name=\"", s[i].dots == 3 ? "marker" : "series");
         cli_xml_text(f, s[i].name);
         fprintf(f, "\">\n");
-        if (s[i].dots != 1) {
+        if (s[i].dots != 1 && s[i].dots != 3) {
             for (j = 0; j < s[i].n; j++) {
                 double xv = s[i].x[j], yv = s[i].y[(size_t)j * st];
                 if (!(xv == xv && yv == yv) || fabs(xv) == INFINITY || fabs(yv) == INFINITY || yv < y0 || yv > y1) {
@@ -781,15 +811,23 @@ CLI_FN void cli_svg_panel(FILE *f, double px, double py, double pw, double ph, c
             for (j = 0; j < s[i].n; j++) {
                 double xv = s[i].x[j], yv = s[i].y[(size_t)j * st];
                 if (!(xv == xv && yv == yv) || fabs(yv) == INFINITY || yv < y0 || yv > y1) continue;
-                fprintf(f, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"3\" fill=\"%s\"/>", CLI_SX(xv), CLI_SY(yv), col);
+                if (s[i].dots == 3)
+                    fprintf(f, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"7\" fill=\"none\" stroke=\"%s\" "
+                               "stroke-width=\"2.5\"/>", CLI_SX(xv), CLI_SY(yv), col);
+                else
+                    fprintf(f, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"3\" fill=\"%s\"/>", CLI_SX(xv), CLI_SY(yv), col);
             }
         fputs("</g>\n", f);
         /* legend entry, sized to the longest name (about 7.2 px a character) */
-        {
-            double ly = ly0 + 16 + 17 * i, lx = lx0 + 5.0;
+        if (s[i].name && s[i].name[0]) {
+            double ly = ly0 + 16 + 17 * legi++, lx = lx0 + 5.0;
             fprintf(f, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"17\" fill=\"white\" fill-opacity=\"0.85\"/>", lx - 5, ly - 12, lw);
-            fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" stroke-width=\"3\"/>",
-                    lx, ly - 4, lx + 22, ly - 4, col);
+            if (s[i].dots == 3)
+                fprintf(f, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"6\" fill=\"none\" stroke=\"%s\" stroke-width=\"2.5\"/>",
+                        lx + 11, ly - 4, col);
+            else
+                fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" stroke-width=\"3\"/>",
+                        lx, ly - 4, lx + 22, ly - 4, col);
             fprintf(f, "<text x=\"%.1f\" y=\"%.1f\">", lx + 28, ly);
             cli_xml_text(f, s[i].name);
             fputs("</text>\n", f);
