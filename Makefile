@@ -8,7 +8,7 @@ EXAMPLES = $(B)/structure $(B)/embed $(B)/parallel-serial $(B)/response $(B)/aer
 CLI_DEPS = aeroel.h examples/aeroel_cli.h
 FIGS    = fig3 fig5 fig6 fig13 fig14 fig15 loads
 
-.PHONY: all run test test-lib test-cli plots sanitize valgrind bench clean indicial-table sweep-check fuzz lint tsan parallel
+.PHONY: install uninstall all run test test-lib test-cli plots sanitize valgrind bench clean indicial-table sweep-check fuzz lint tsan parallel
 all: $(EXAMPLES) $(B)/tests $(B)/sweep-matrix $(B)/svg-check $(B)/eig-blocked-check
 
 $(B):
@@ -143,3 +143,20 @@ bench: | $(B)
 
 clean:
 	rm -rf $(B)
+
+# make install PREFIX=/usr/local (DESTDIR for staging): the header, the
+# driver and a pkg-config file (cflags -I, libs -lm; the header carries the
+# implementation, so there is no library to link)
+PREFIX ?= /usr/local
+AEROEL_VERSION = $(shell sed -n 's/^\#define AEROEL_VERSION_\(MAJOR\|MINOR\|PATCH\) \([0-9]*\)/\2/p' aeroel.h | paste -sd. -)
+install: $(B)/aeroel
+	mkdir -p $(DESTDIR)$(PREFIX)/include $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/lib/pkgconfig
+	cp aeroel.h $(DESTDIR)$(PREFIX)/include/aeroel.h
+	cp $(B)/aeroel $(DESTDIR)$(PREFIX)/bin/aeroel
+	printf 'prefix=%s\nincludedir=$${prefix}/include\n\nName: aeroel\nDescription: %s\nVersion: %s\nCflags: -I$${includedir}\nLibs: -lm\n' \
+	    '$(PREFIX)' 'aeroelastic stability and response of composite wings (single header)' \
+	    '$(AEROEL_VERSION)' > $(DESTDIR)$(PREFIX)/lib/pkgconfig/aeroel.pc
+
+uninstall:
+	rm -f $(DESTDIR)$(PREFIX)/include/aeroel.h $(DESTDIR)$(PREFIX)/bin/aeroel \
+	    $(DESTDIR)$(PREFIX)/lib/pkgconfig/aeroel.pc

@@ -31,6 +31,21 @@ for build in "gcc -std=c99 -x c" "g++ -std=c++11 -x c++" "clang -std=c99 -x c" "
     try "manual example: $build" $build -Wall -Wextra -pedantic -Werror -O2 -I. examples/manual.c -o "$T/manual" -lm
     try "manual example ($1) prints the manual's line" sh -c "'$T/manual' | grep -qx 'flutter at 137.6 m\/s, 70.0 rad\/s (TD)'"
 done
+# make install into a staging directory, then the manual's example built
+# against the installed header through pkg-config
+if command -v pkg-config > /dev/null && command -v make > /dev/null; then
+    try "make install DESTDIR=... PREFIX=/opt/aeroel" make -s install DESTDIR="$T/stage" PREFIX=/opt/aeroel
+    pcdir="$T/stage/opt/aeroel/lib/pkgconfig"
+    if [ -f "$pcdir/aeroel.pc" ]; then
+        # the .pc names the final prefix; point it at the staging copy
+        sed "s|^prefix=.*|prefix=$T/stage/opt/aeroel|" "$pcdir/aeroel.pc" > "$T/aeroel.pc"
+        try "pkg-config: the installed header builds the manual's example" sh -c \
+            "cp examples/manual.c '$T/m.c' && cc -std=c99 \$(PKG_CONFIG_PATH='$T' pkg-config --cflags aeroel) \
+             '$T/m.c' -o '$T/mi' \$(PKG_CONFIG_PATH='$T' pkg-config --libs aeroel) && '$T/mi' | grep -q 137.6"
+    else
+        try "make install wrote aeroel.pc" false
+    fi
+fi
 # the command-line driver as C++ too (an embedding engineer may start from it)
 if command -v g++ > /dev/null; then
     try "driver as C++ (g++)" g++ -x c++ -std=c++11 -Wall -Wextra -pedantic -Werror -O1 -I. examples/aeroel.c -o "$T/drv" -lm
