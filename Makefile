@@ -7,12 +7,28 @@ TESTS   = tests/run.c tests/test_structure.c tests/test_exact.c tests/test_eig.c
 EXAMPLES = $(B)/structure $(B)/embed $(B)/parallel-serial $(B)/response $(B)/aeroel $(B)/tn2121 $(B)/aeroel-plots
 CLI_DEPS = aeroel.h examples/aeroel_cli.h
 FIGS    = fig3 fig5 fig6 fig13 fig14 fig15 loads
+# The implementation compiled once, linked into the test programs (each
+# defines AEROEL_IMPLEMENTATION itself unless built with AEROEL_SEPARATE_IMPL)
+IMPL    = $(B)/aeroel-impl.o
+SEP     = -DAEROEL_SEPARATE_IMPL
+TEST_OBJS = $(TESTS:tests/%.c=$(B)/obj/%.o)
+FUZZ_TARGETS = linalg api wing analysis
+# the programs make test runs; built -j$(JOBS), the suites run $(JOBS) at a time
+TEST_BINS = $(B)/tests $(B)/aeroel $(B)/sweep-matrix $(B)/svg-check $(B)/thread-check \
+            $(FUZZ_TARGETS:%=$(B)/fuzz-replay-%)
+JOBS    ?= 2
 
-.PHONY: all run test test-lib test-cli plots sanitize valgrind bench clean indicial-table sweep-check fuzz lint tsan parallel
+.PHONY: all run test test-lib test-cli plots plots-check sanitize valgrind bench clean indicial-table sweep-check fuzz lint tsan parallel
 all: $(EXAMPLES) $(B)/tests $(B)/sweep-matrix $(B)/svg-check
 
 $(B):
 	@mkdir -p $(B)
+
+$(B)/obj:
+	@mkdir -p $(B)/obj
+
+$(IMPL): tests/aeroel_impl.c aeroel.h | $(B)
+	$(CC) $(CFLAGS) -c tests/aeroel_impl.c -o $@
 
 $(B)/structure: examples/structure.c aeroel.h | $(B)
 	$(CC) $(CFLAGS) -I. examples/structure.c -o $@ $(LDLIBS)
@@ -26,32 +42,35 @@ $(B)/embed: examples/embed.c aeroel.h | $(B)
 $(B)/response: examples/response.c aeroel.h | $(B)
 	$(CC) $(CFLAGS) -I. examples/response.c -o $@ $(LDLIBS)
 
-$(B)/aeroel: examples/aeroel.c $(CLI_DEPS) | $(B)
-	$(CC) $(CFLAGS) -I. examples/aeroel.c -o $@ $(LDLIBS)
+$(B)/aeroel: examples/aeroel.c $(CLI_DEPS) $(IMPL) | $(B)
+	$(CC) $(CFLAGS) $(SEP) -I. examples/aeroel.c $(IMPL) -o $@ $(LDLIBS)
 
 $(B)/tn2121: examples/tn2121.c $(CLI_DEPS) | $(B)
 	$(CC) $(CFLAGS) -I. examples/tn2121.c -o $@ $(LDLIBS)
 
-$(B)/aeroel-plots: examples/plots.c $(CLI_DEPS) | $(B)
-	$(CC) $(CFLAGS) -I. examples/plots.c -o $@ $(LDLIBS)
+$(B)/aeroel-plots: examples/plots.c $(CLI_DEPS) $(IMPL) | $(B)
+	$(CC) $(CFLAGS) $(SEP) -I. examples/plots.c $(IMPL) -o $@ $(LDLIBS)
 
-$(B)/tests: $(TESTS) tests/test.h tests/theodorsen.h tests/indicial_fit.h aeroel.h | $(B)
-	$(CC) $(CFLAGS) -I. $(TESTS) -o $@ $(LDLIBS)
+# one object per test file, so that make -j compiles them side by side
+$(B)/obj/%.o: tests/%.c tests/test.h tests/theodorsen.h tests/indicial_fit.h aeroel.h | $(B)/obj
+	$(CC) $(CFLAGS) $(SEP) -I. -c $< -o $@
+
+$(B)/tests: $(TEST_OBJS) $(IMPL)
+	$(CC) $(CFLAGS) $(TEST_OBJS) $(IMPL) -o $@ $(LDLIBS)
 
 # the fuzz targets replaying their regression inputs (and the wing files)
-FUZZ_TARGETS = linalg api wing analysis
-$(B)/fuzz-replay-%: tests/fuzz/fuzz_%.c tests/fuzz/standalone.c tests/fuzz/fuzz.h $(CLI_DEPS) | $(B)
-	$(CC) $(CFLAGS) tests/fuzz/fuzz_$*.c tests/fuzz/standalone.c -o $@ $(LDLIBS)
+$(B)/fuzz-replay-%: tests/fuzz/fuzz_%.c tests/fuzz/fuzz_wing.c tests/fuzz/standalone.c tests/fuzz/fuzz.h $(CLI_DEPS) $(IMPL) | $(B)
+	$(CC) $(CFLAGS) $(SEP) tests/fuzz/fuzz_$*.c tests/fuzz/standalone.c $(IMPL) -o $@ $(LDLIBS)
 
 # the thread test needs POSIX threads; without them make test goes on without it
-$(B)/thread-check: tests/test_threads.c aeroel.h | $(B)
-	-$(CC) $(CFLAGS) -pthread tests/test_threads.c -o $@ $(LDLIBS)
+$(B)/thread-check: tests/test_threads.c aeroel.h $(IMPL) | $(B)
+	-$(CC) $(CFLAGS) $(SEP) -pthread tests/test_threads.c $(IMPL) -o $@ $(LDLIBS)
 
-$(B)/svg-check: tests/test_svg.c $(CLI_DEPS) | $(B)
-	$(CC) $(CFLAGS) tests/test_svg.c -o $@ $(LDLIBS)
+$(B)/svg-check: tests/test_svg.c $(CLI_DEPS) $(IMPL) | $(B)
+	$(CC) $(CFLAGS) $(SEP) tests/test_svg.c $(IMPL) -o $@ $(LDLIBS)
 
-$(B)/sweep-matrix: tests/sweep_matrix.c aeroel.h | $(B)
-	$(CC) $(CFLAGS) tests/sweep_matrix.c -o $@ $(LDLIBS)
+$(B)/sweep-matrix: tests/sweep_matrix.c aeroel.h $(IMPL) | $(B)
+	$(CC) $(CFLAGS) $(SEP) tests/sweep_matrix.c $(IMPL) -o $@ $(LDLIBS)
 
 # The main job: the NACA TN-2121 validation table, after the structural
 # validation (Table 2, Table 5 versus ply angle).

@@ -9,7 +9,9 @@
  * Run "aeroel --help" for the wing-file format and the defaults.
  * Build: cc -std=c99 -O2 -Wall -Wextra -pedantic -I. examples/aeroel.c -o build/aeroel -lm
  */
+#ifndef AEROEL_SEPARATE_IMPL   /* make links one shared build of it (build/aeroel-impl.o) */
 #define AEROEL_IMPLEMENTATION
+#endif
 #include "aeroel.h"
 #include "aeroel_cli.h"
 

@@ -1,6 +1,6 @@
 /* examples/plots.c - the paper's figures as SVG + CSV, written by aeroel itself.
  *
- *   plots FIG OUTDIR [--wings DIR]
+ *   plots FIG[,FIG...] OUTDIR [--wings DIR]
  *
  * FIG (Sina, Farsadi & Haddadpour 2013; the Table 5 wing, CAS, a = -0.4
  * unless said otherwise):
@@ -14,12 +14,16 @@
  *   loads  the four strip transfer functions against the reduced frequency at
  *          M = 0.3, 0.5, 0.7 (axis a = -0.4): the exact oscillating airfoil
  *          (aeroel_possio, lines) and the finite-state model (markers)
- * writes OUTDIR/FIG.svg and OUTDIR/FIG.csv. The wings are read from DIR
- * (default examples/wings): table5.ini, modified in memory per point.
+ * writes OUTDIR/FIG.svg and OUTDIR/FIG.csv for each FIG of the comma-separated
+ * list; fig5,fig6 (and fig14,fig15) compute their instabilities once. The
+ * wings are read from DIR (default examples/wings): table5.ini, modified in
+ * memory per point.
  * The compressible curves are drawn when the build has the compressible
  * indicial functions.
  */
+#ifndef AEROEL_SEPARATE_IMPL   /* make links one shared build of it (build/aeroel-impl.o) */
 #define AEROEL_IMPLEMENTATION
+#endif
 #include "aeroel.h"
 #include "aeroel_cli.h"
 
@@ -114,72 +118,97 @@ static int fig3(const char *dir)
     return fclose(g) != 0;
 }
 
-/* fig5/6 (versus ply angle) and fig14/15 (versus sweep) */
-static int sweep_fig(const char *dir, const char *fig, int vs_sweep, int freq)
+/* fig5/6 (versus ply angle) and fig14/15 (versus sweep): the two figures of a
+   pair plot the Mach number and the frequency of the same instabilities, so
+   one pass computes both; want[0] asks for the Mach figure (fig5, fig14),
+   want[1] for the frequency figure (fig6, fig15). Each gets its CSV (the
+   same rows) and its SVG. */
+static int sweep_fig(const char *dir, int vs_sweep, const int want[2])
 {
+    static const char *const figs[2][2] = {{"fig5", "fig6"}, {"fig14", "fig15"}};
     cli_wing w;
     enum { NP = 37 };
-    double x[NP], y[4][2][NP];     /* [curve][flutter/divergence][point] */
+    double x[NP], y[2][4][2][NP];  /* [Mach/frequency][curve][flutter/divergence][point] */
     cli_series s[8];
     char names[8][64];
-    int models[2], nm = 0, nc, i, c, j, ns = 0;
+    int models[2], nm = 0, nc, i, c, j, ns, freq;
     double thetas[2] = {-20.0, -30.0};
-    FILE *csv, *g;
+    FILE *csv[2] = {NULL, NULL}, *g;
     if (load("table5.ini", &w)) return 1;
     w.val[K_A] = -0.4;
     models[nm++] = AEROEL_AERO_INCOMPRESSIBLE;
     if (cli_compressible_available()) models[nm++] = AEROEL_AERO_COMPRESSIBLE;
     nc = vs_sweep ? 2 * nm : nm;
-    if (!(csv = out(dir, fig, "csv"))) return 1;
-    fprintf(csv, "x_%s,curve,aero,ply_angle_deg,sweep_deg,type,mode,mach,speed_m_s,frequency_rad_s\n",
-            vs_sweep ? "sweep_deg" : "ply_angle_deg");
+    for (freq = 0; freq < 2; freq++) {
+        if (!want[freq]) continue;
+        if (!(csv[freq] = out(dir, figs[vs_sweep][freq], "csv"))) {
+            if (csv[0]) fclose(csv[0]);
+            return 1;
+        }
+        fprintf(csv[freq], "x_%s,curve,aero,ply_angle_deg,sweep_deg,type,mode,mach,speed_m_s,frequency_rad_s\n",
+                vs_sweep ? "sweep_deg" : "ply_angle_deg");
+    }
     for (i = 0; i < NP; i++) {
         x[i] = vs_sweep ? -45.0 + 2.5 * i : -90.0 + 5.0 * i;
         for (c = 0; c < nc; c++) {
             int model = models[vs_sweep ? c % nm : c];
             double th = vs_sweep ? thetas[c / nm] : x[i], sw = vs_sweep ? x[i] : 0.0;
             point p;
-            if (instability(&w, th, sw, model, &p)) { fclose(csv); return 1; }
-            y[c][0][i] = y[c][1][i] = NAN;
-            if (p.type == AEROEL_FLUTTER || p.type == AEROEL_DIVERGENCE)
-                y[c][p.type == AEROEL_DIVERGENCE][i] = freq ? p.freq : p.mach;
-            fprintf(csv, "%g,%d,%s,%g,%g,%s,%s,%.6g,%.6g,%.6g\n", x[i], c + 1, cli_aero_name(model), th, sw,
-                    p.type == AEROEL_FLUTTER ? "flutter" : p.type == AEROEL_DIVERGENCE ? "divergence" : "none",
-                    p.code, p.mach, p.mach * CLI_DEFAULT_SOUND, p.freq);
+            if (instability(&w, th, sw, model, &p)) {
+                for (freq = 0; freq < 2; freq++) if (csv[freq]) fclose(csv[freq]);
+                return 1;
+            }
+            y[0][c][0][i] = y[0][c][1][i] = y[1][c][0][i] = y[1][c][1][i] = NAN;
+            if (p.type == AEROEL_FLUTTER || p.type == AEROEL_DIVERGENCE) {
+                y[0][c][p.type == AEROEL_DIVERGENCE][i] = p.mach;
+                y[1][c][p.type == AEROEL_DIVERGENCE][i] = p.freq;
+            }
+            for (freq = 0; freq < 2; freq++)
+                if (csv[freq])
+                    fprintf(csv[freq], "%g,%d,%s,%g,%g,%s,%s,%.6g,%.6g,%.6g\n", x[i], c + 1, cli_aero_name(model),
+                            th, sw, p.type == AEROEL_FLUTTER ? "flutter" : p.type == AEROEL_DIVERGENCE ? "divergence" : "none",
+                            p.code, p.mach, p.mach * CLI_DEFAULT_SOUND, p.freq);
         }
     }
-    fclose(csv);
-    memset(s, 0, sizeof s);
-    for (c = 0; c < nc; c++)
-        for (j = 0; j < 2; j++) {
-            int model = models[vs_sweep ? c % nm : c], any = 0, k;
-            for (k = 0; k < NP; k++) if (y[c][j][k] == y[c][j][k]) any = 1;
-            if (!any || (freq && j == 1)) continue;   /* divergence has no frequency */
-            if (vs_sweep)
-                snprintf(names[ns], sizeof names[ns], "theta %g, %s, %s", thetas[c / nm], cli_aero_name(model),
-                         j ? "divergence" : "flutter");
-            else
-                snprintf(names[ns], sizeof names[ns], "%s, %s", cli_aero_name(model), j ? "divergence" : "flutter");
-            s[ns].name = names[ns];
-            s[ns].n = NP;
-            s[ns].x = x;
-            s[ns].y = y[c][j];
-            s[ns].stride = 1;
-            s[ns].dots = 2;
-            ns++;
+    for (freq = 0; freq < 2; freq++)
+        if (csv[freq]) fclose(csv[freq]);
+    for (freq = 0; freq < 2; freq++) {
+        const char *fig = figs[vs_sweep][freq];
+        if (!want[freq]) continue;
+        memset(s, 0, sizeof s);
+        ns = 0;
+        for (c = 0; c < nc; c++)
+            for (j = 0; j < 2; j++) {
+                int model = models[vs_sweep ? c % nm : c], any = 0, k;
+                for (k = 0; k < NP; k++) if (y[freq][c][j][k] == y[freq][c][j][k]) any = 1;
+                if (!any || (freq && j == 1)) continue;   /* divergence has no frequency */
+                if (vs_sweep)
+                    snprintf(names[ns], sizeof names[ns], "theta %g, %s, %s", thetas[c / nm], cli_aero_name(model),
+                             j ? "divergence" : "flutter");
+                else
+                    snprintf(names[ns], sizeof names[ns], "%s, %s", cli_aero_name(model), j ? "divergence" : "flutter");
+                s[ns].name = names[ns];
+                s[ns].n = NP;
+                s[ns].x = x;
+                s[ns].y = y[freq][c][j];
+                s[ns].stride = 1;
+                s[ns].dots = 2;
+                ns++;
+            }
+        if (!(g = out(dir, fig, "svg"))) return 1;
+        cli_svg_begin(g, 760, 500);
+        {
+            char title[160];
+            snprintf(title, sizeof title, "%s: instability %s vs %s (Table 5 wing, a = -0.4%s)",
+                     !strcmp(fig, "fig5") ? "Fig. 5" : !strcmp(fig, "fig6") ? "Fig. 6" : !strcmp(fig, "fig14") ? "Fig. 14" : "Fig. 15",
+                     freq ? "frequency" : "Mach number", vs_sweep ? "sweep" : "ply angle", vs_sweep ? "" : ", sweep 0");
+            cli_svg_panel(g, 0, 0, 760, 500, title, vs_sweep ? "sweep angle Lambda (deg, positive aft)" : "ply angle theta (deg)",
+                          freq ? "flutter frequency (rad/s)" : "instability Mach number", ns, s, 0.0, NAN, NAN);
         }
-    if (!(g = out(dir, fig, "svg"))) return 1;
-    cli_svg_begin(g, 760, 500);
-    {
-        char title[160];
-        snprintf(title, sizeof title, "%s: instability %s vs %s (Table 5 wing, a = -0.4%s)",
-                 !strcmp(fig, "fig5") ? "Fig. 5" : !strcmp(fig, "fig6") ? "Fig. 6" : !strcmp(fig, "fig14") ? "Fig. 14" : "Fig. 15",
-                 freq ? "frequency" : "Mach number", vs_sweep ? "sweep" : "ply angle", vs_sweep ? "" : ", sweep 0");
-        cli_svg_panel(g, 0, 0, 760, 500, title, vs_sweep ? "sweep angle Lambda (deg, positive aft)" : "ply angle theta (deg)",
-                      freq ? "flutter frequency (rad/s)" : "instability Mach number", ns, s, 0.0, NAN, NAN);
+        cli_svg_end(g);
+        if (fclose(g) != 0) return 1;
     }
-    cli_svg_end(g);
-    return fclose(g) != 0;
+    return 0;
 }
 
 static int fig13(const char *dir)
@@ -302,10 +331,12 @@ static int loads(const char *dir)
 
 int main(int argc, char **argv)
 {
+    static const char *const names[7] = {"fig3", "fig5", "fig6", "fig13", "fig14", "fig15", "loads"};
     const char *fig, *dir;
-    int i;
+    int i, want[7] = {0, 0, 0, 0, 0, 0, 0}, rc = 0;
     if (argc < 3 || !strcmp(argv[1], "--help")) {
-        fprintf(argc < 3 ? stderr : stdout, "usage: plots fig3|fig5|fig6|fig13|fig14|fig15|loads OUTDIR [--wings DIR]\n");
+        fprintf(argc < 3 ? stderr : stdout, "usage: plots FIG[,FIG...] OUTDIR [--wings DIR]\n"
+                "  FIG: fig3|fig5|fig6|fig13|fig14|fig15|loads; fig5,fig6 and fig14,fig15 share one computation\n");
         return argc < 3 ? 2 : 0;
     }
     fig = argv[1];
@@ -314,13 +345,30 @@ int main(int argc, char **argv)
         if (!strcmp(argv[i], "--wings") && i + 1 < argc) wdir = argv[++i];
         else { fprintf(stderr, "plots: unknown argument '%s'\n", cli_show(argv[i])); return 2; }
     }
-    if (!strcmp(fig, "fig3")) return fig3(dir);
-    if (!strcmp(fig, "fig5")) return sweep_fig(dir, fig, 0, 0);
-    if (!strcmp(fig, "fig6")) return sweep_fig(dir, fig, 0, 1);
-    if (!strcmp(fig, "fig13")) return fig13(dir);
-    if (!strcmp(fig, "fig14")) return sweep_fig(dir, fig, 1, 0);
-    if (!strcmp(fig, "fig15")) return sweep_fig(dir, fig, 1, 1);
-    if (!strcmp(fig, "loads")) return loads(dir);
-    fprintf(stderr, "plots: unknown figure '%s'\n", cli_show(fig));
-    return 2;
+    /* the comma-separated list of figures, every name checked before any work */
+    while (*fig) {
+        size_t n = strcspn(fig, ",");
+        int k;
+        for (k = 0; k < 7; k++)
+            if (strlen(names[k]) == n && !strncmp(fig, names[k], n)) break;
+        if (k == 7) {
+            char bad[64];
+            snprintf(bad, sizeof bad, "%.*s", (int)(n < 63 ? n : 63), fig);
+            fprintf(stderr, "plots: unknown figure '%s'\n", cli_show(bad));
+            return 2;
+        }
+        want[k] = 1;
+        fig += n;
+        if (*fig == ',') fig++;
+    }
+    if (!(want[0] | want[1] | want[2] | want[3] | want[4] | want[5] | want[6])) {
+        fprintf(stderr, "plots: no figure named\n");
+        return 2;
+    }
+    if (want[0]) rc |= fig3(dir);
+    if (want[1] || want[2]) rc |= sweep_fig(dir, 0, want + 1);
+    if (want[3]) rc |= fig13(dir);
+    if (want[4] || want[5]) rc |= sweep_fig(dir, 1, want + 4);
+    if (want[6]) rc |= loads(dir);
+    return rc;
 }

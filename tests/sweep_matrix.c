@@ -16,8 +16,11 @@
  *    build/sweep-matrix --full   every wing, sweep and n = 6, 8, 12, 16, 24
  *                                (make sweep-check, a few minutes)
  * Last line: "N passed, N failed". */
+#ifndef AEROEL_SEPARATE_IMPL   /* make links one shared build of it (build/aeroel-impl.o) */
 #define AEROEL_IMPLEMENTATION
+#endif
 #include "../aeroel.h"
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>

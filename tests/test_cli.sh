@@ -4,6 +4,8 @@
 #   sh tests/test_cli.sh                       # uses build/aeroel
 #   AEROEL=build/aeroel-san sh tests/test_cli.sh   # e.g. a sanitizer build
 #   WINGS=examples/wings  PLOTS=build/plots    # optional overrides
+#   PLOTS_ONLY=1 PLOTS=build/plots sh tests/test_cli.sh   # section 4 alone
+#                                              (make plots-check)
 #
 # 1. every file in examples/wings/: modes, flutter, divergence, vg (+ SVG)
 #    exit 0 and print the specified format;
@@ -18,6 +20,7 @@
 AEROEL=${AEROEL:-build/aeroel}
 WINGS=${WINGS:-examples/wings}
 PLOTS=${PLOTS:-}
+PLOTS_ONLY=${PLOTS_ONLY:-}
 pass=0
 fail=0
 T=$(mktemp -d "${TMPDIR:-/tmp}/aeroel_cli.XXXXXX") || exit 1
@@ -30,7 +33,7 @@ check() { # description, then a command whose status decides
     if "$@"; then ok; else bad "$d"; fi
 }
 
-if [ ! -x "$AEROEL" ]; then
+if [ -z "$PLOTS_ONLY" ] && [ ! -x "$AEROEL" ]; then
     echo "test_cli: no executable '$AEROEL' (build it, or set AEROEL)"
     echo "0 passed, 1 failed"
     exit 1
@@ -159,6 +162,8 @@ run() { # out err args...
     return $rc
 }
 
+# sections 1-3 and the response need the driver; PLOTS_ONLY skips to 4
+if [ -z "$PLOTS_ONLY" ]; then
 # ------------------------------------------------- 1. the example wings ---
 nfiles=0
 for f in "$WINGS"/*.ini; do
@@ -418,7 +423,10 @@ else
     check "response not available: exit 1 with one line" [ $rc -eq 1 ] && [ "$(wc -l <"$T/e" | tr -d ' ')" = 1 ]
 fi
 
+fi  # PLOTS_ONLY
+
 # ---------------------------------------------------------- 4. plots ---
+if [ -n "$PLOTS_ONLY" ] && [ ! -d "$PLOTS" ]; then bad "PLOTS_ONLY: no directory '$PLOTS'"; fi
 if [ -n "$PLOTS" ] && [ -d "$PLOTS" ]; then
     for s in "$PLOTS"/*.svg; do
         [ -f "$s" ] || continue

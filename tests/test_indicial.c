@@ -159,22 +159,27 @@ static void test_fit_basics(void)
     {
         /* F(k) = phi(0) + int phi'(s) e^{-iks} ds, by the trapezoidal rule
            on phi differences over 0 <= s <= 3000 (h = 0.001): 1e-5 */
+        /* one pass over s per function serves the three k (the sums are
+           the same, term for term, as one pass per k) */
         double worst = 0.0;
         int q, jj;
         aeroel_indicial_fit(0.65, &f);
         for (jj = 0; jj < 4; jj++) {
             static const double ks[3] = {0.05, 0.4, 1.3};
-            for (q = 0; q < 3; q++) {
-                double k = ks[q], re = aeroel_indicial_eval(&f, jj, 0.0), im2 = 0.0, s, prev = re, e;
-                const double h = 0.001;
-                for (s = h; s <= 3000.0; s += h) {
-                    double cur = aeroel_indicial_eval(&f, jj, s), sm = s - 0.5 * h;
-                    re += (cur - prev) * cos(k * sm);
-                    im2 -= (cur - prev) * sin(k * sm);
-                    prev = cur;
+            const double h = 0.001;
+            double re[3], im2[3], s, prev = aeroel_indicial_eval(&f, jj, 0.0), e;
+            for (q = 0; q < 3; q++) { re[q] = prev; im2[q] = 0.0; }
+            for (s = h; s <= 3000.0; s += h) {
+                double cur = aeroel_indicial_eval(&f, jj, s), sm = s - 0.5 * h;
+                for (q = 0; q < 3; q++) {
+                    re[q] += (cur - prev) * cos(ks[q] * sm);
+                    im2[q] -= (cur - prev) * sin(ks[q] * sm);
                 }
-                aeroel_indicial_freq(&f, jj, k, F);
-                e = hypot(F[0] - re, F[1] - im2) / hypot(F[0], F[1]);
+                prev = cur;
+            }
+            for (q = 0; q < 3; q++) {
+                aeroel_indicial_freq(&f, jj, ks[q], F);
+                e = hypot(F[0] - re[q], F[1] - im2[q]) / hypot(F[0], F[1]);
                 if (e > worst) worst = e;
             }
         }

@@ -70,7 +70,12 @@ static double max_growth(wing5 *w, double rho, double m0, double m1, double *at)
     return worst;
 }
 
-static void test_table6(void)
+void test_paper_table6(void);
+void test_paper_fig13(void);
+void test_paper_trends(void);
+void test_paper_limits(void);
+
+void test_paper_table6(void)
 {
     static const double th[3] = {-70, -30, -20}, as[5] = {-0.30, -0.35, -0.40, -0.45, -0.50};
     static const double pm[3][5] = {{0.52, 0.529, 0.535, 0.588, 0.60}, {0.42, 0.47, 0.72, 0, 0},
@@ -101,7 +106,7 @@ static void test_table6(void)
         }
 }
 
-static void test_fig13(void)
+void test_paper_fig13(void)
 {
     wing5 w;
     aeroel_instability r, r2;
@@ -190,9 +195,11 @@ static void test_fig13(void)
     }
 }
 
-static void test_trends(void)
+void test_paper_trends(void)
 {
-    aeroel_instability r, r0, ri;
+    /* r45 and rm30: theta = 45 and -30 (compressible, unswept) from the
+       loops, used again below rather than computed again */
+    aeroel_instability r, r0, ri, r45, rm30;
     double dmin = 1.0, thmin = 0.0;
     int th;
     TEST_GROUP("Fig. 5-6 and 14-15: sign trends (a = -0.4)");
@@ -202,19 +209,21 @@ static void test_trends(void)
         CHECK(r.type == AEROEL_DIVERGENCE, "theta = %d: divergence (positive ply angles)", th);
         CHECK(r.mach < r0.mach, "theta = %d: wash-in lowers the divergence Mach number", th);
         if (r.mach < dmin) { dmin = r.mach; thmin = th; }
+        if (th == 45) r45 = r;
     }
     CHECK(thmin >= 30 && thmin <= 60, "the divergence Mach number is lowest near 45-50 deg (%g deg)", thmin);
-    instab(45, -0.4, 0, AEROEL_AERO_COMPRESSIBLE, &r);
+    r = r45;
     CHECK(strcmp(r.code, "DT") == 0, "theta = 45: torsional divergence, driven by the twist (%s)", r.code);
     for (th = -75; th <= -15; th += 15) {
         instab(th, -0.4, 0, AEROEL_AERO_COMPRESSIBLE, &r);
         CHECK(r.type == AEROEL_FLUTTER, "theta = %d: flutter (negative ply angles)", th);
+        if (th == -30) rm30 = r;
         instab(th, -0.4, 0, AEROEL_AERO_INCOMPRESSIBLE, &ri);
         printf("   theta %4d: compressible M = %.4f (%s), incompressible M = %.4f (%s)\n", th, r.mach,
                r.code, ri.mach, ri.code);
     }
     /* Fig. 14-15: forward sweep turns theta = -30 into divergence */
-    instab(-30, -0.4, 0, AEROEL_AERO_COMPRESSIBLE, &r);
+    r = rm30;
     CHECK(r.type == AEROEL_FLUTTER, "theta = -30, no sweep: flutter");
     instab(-30, -0.4, -20, AEROEL_AERO_COMPRESSIBLE, &r);
     CHECK(r.type == AEROEL_DIVERGENCE, "theta = -30, sweep -20: divergence");
@@ -229,7 +238,7 @@ static void test_trends(void)
     {
         wing5 w;
         double Md, Ud;
-        instab(45, -0.4, 0, AEROEL_AERO_COMPRESSIBLE, &r);
+        r = r45;
         w5_open(&w, 45, -0.4, 0, AEROEL_AERO_COMPRESSIBLE, 0, 12);
         CHECK_STATUS(aeroel_divergence(&w.ae, RHO, SOS, &Md, &Ud), AEROEL_OK);
         /* 2e-4: the eigenvalue route's bracket is 1e-4 wide */
@@ -243,7 +252,7 @@ static void test_trends(void)
     }
 }
 
-static void test_no_spurious(void)
+void test_paper_limits(void)
 {
     static const double ths[5] = {-70, -30, -20, 0, 45};
     wing5 w;
@@ -403,10 +412,11 @@ static void test_no_spurious(void)
     }
 }
 
+/* the four parts can also run on their own (tests/run.c: paper-table6, ...) */
 void test_paper(void)
 {
-    test_table6();
-    test_fig13();
-    test_trends();
-    test_no_spurious();
+    test_paper_table6();
+    test_paper_fig13();
+    test_paper_trends();
+    test_paper_limits();
 }

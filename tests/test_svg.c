@@ -2,7 +2,9 @@
  * data (issue 8: its floating-point tick loops never ended on a data range
  * of a few ulps). Each panel must be written, well-formed enough to close,
  * with a bounded number of ticks. Last line: "N passed, N failed". */
+#ifndef AEROEL_SEPARATE_IMPL   /* make links one shared build of it (build/aeroel-impl.o) */
 #define AEROEL_IMPLEMENTATION
+#endif
 #include "../aeroel.h"
 #include "../examples/aeroel_cli.h"
 

@@ -2,7 +2,9 @@
  * analyses run concurrently in four threads (each with its own objects)
  * give the serial results bit for bit. Built with -pthread (make test);
  * make tsan runs it under ThreadSanitizer. Last line: "N passed, N failed". */
+#ifndef AEROEL_SEPARATE_IMPL   /* make links one shared build of it (build/aeroel-impl.o) */
 #define AEROEL_IMPLEMENTATION
+#endif
 #include "../aeroel.h"
 #include <pthread.h>
 #include <stdio.h>

@@ -4,7 +4,9 @@
  * eigenvalues, strip loads, lift slope, indicial fit, Possio, static
  * divergence and the stability search at small n. Every call must return
  * an error status or finite numbers. */
+#ifndef AEROEL_SEPARATE_IMPL   /* make links one shared build of it (build/aeroel-impl.o) */
 #define AEROEL_IMPLEMENTATION
+#endif
 #include "../../aeroel.h"
 #include "fuzz.h"
 

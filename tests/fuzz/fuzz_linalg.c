@@ -3,7 +3,9 @@
  * aeroel_cholesky. Beyond finiteness with AEROEL_OK: the eigenvalues sum to
  * the trace and every eigenpair has a small residual (both relative to
  * n max|a|), the symmetric ones too. */
+#ifndef AEROEL_SEPARATE_IMPL   /* make links one shared build of it (build/aeroel-impl.o) */
 #define AEROEL_IMPLEMENTATION
+#endif
 #include "../../aeroel.h"
 #include "fuzz.h"
 

@@ -4,7 +4,9 @@
  * number of functions is capped at 4 to keep an input fast. Seed corpus:
  * examples/wings/. With FUZZ_ANALYSIS defined (fuzz_analysis.c): the
  * flutter search and the static divergence at n <= 3 as well. */
+#ifndef AEROEL_SEPARATE_IMPL   /* make links one shared build of it (build/aeroel-impl.o) */
 #define AEROEL_IMPLEMENTATION
+#endif
 #include "../../aeroel.h"
 #include "../../examples/aeroel_cli.h"
 #include "fuzz.h"
