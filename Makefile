@@ -78,11 +78,16 @@ run: $(B)/structure $(B)/tn2121
 	./$(B)/structure
 	./$(B)/tn2121
 
-# Every test: the library's, then the command-line driver's (whose last line
-# sums both).
-test: $(B)/tests $(B)/aeroel $(B)/sweep-matrix $(B)/svg-check $(B)/thread-check $(FUZZ_TARGETS:%=$(B)/fuzz-replay-%) plots
-	TESTS=$(B)/tests SWEEP=$(B)/sweep-matrix SVG=$(B)/svg-check FUZZ=$(B)/fuzz-replay AEROEL=$(B)/aeroel \
-	    THREADS=$(B)/thread-check PLOTS=$(B)/plots sh tests/run_all.sh
+# Every test (the README's test command): the programs built $(JOBS) at a
+# time, then the suites of tests/run_all.sh, $(JOBS) at a time; the wall time
+# since make test started, then the last line "N passed, N failed". The
+# paper's figures are checked by make plots-check, the whole sweep matrix by
+# make sweep-check (CI runs both).
+test:
+	@START=$$(date +%s.%N 2>/dev/null); \
+	$(MAKE) -j$(JOBS) $(TEST_BINS) && \
+	START=$$START JOBS=$(JOBS) TESTS=$(B)/tests SWEEP=$(B)/sweep-matrix SVG=$(B)/svg-check \
+	    FUZZ=$(B)/fuzz-replay AEROEL=$(B)/aeroel THREADS=$(B)/thread-check sh tests/run_all.sh
 
 # the parallel parametric study (OpenMP where the compiler has it)
 parallel: | $(B)
@@ -113,8 +118,8 @@ sweep-check: $(B)/sweep-matrix
 test-lib: $(B)/tests
 	./$(B)/tests
 
-test-cli: $(B)/aeroel plots
-	PLOTS=$(B)/plots AEROEL=$(B)/aeroel sh tests/test_cli.sh
+test-cli: $(B)/aeroel
+	AEROEL=$(B)/aeroel sh tests/test_cli.sh
 
 # One SVG (and its CSV) per paper figure the model covers.
 plots: $(FIGS:%=$(B)/plots/%.svg)
@@ -122,6 +127,26 @@ plots: $(FIGS:%=$(B)/plots/%.svg)
 $(B)/plots/%.svg: $(B)/aeroel-plots
 	@mkdir -p $(B)/plots
 	./$(B)/aeroel-plots $* $(B)/plots
+
+# fig5 and fig6 (fig14 and fig15) plot the Mach number and the frequency of
+# the same instabilities: one run writes both
+$(B)/plots/fig5.svg: $(B)/aeroel-plots
+	@mkdir -p $(B)/plots
+	./$(B)/aeroel-plots fig5,fig6 $(B)/plots
+$(B)/plots/fig6.svg: $(B)/plots/fig5.svg
+	@test -f $@ || ./$(B)/aeroel-plots fig5,fig6 $(B)/plots
+$(B)/plots/fig14.svg: $(B)/aeroel-plots
+	@mkdir -p $(B)/plots
+	./$(B)/aeroel-plots fig14,fig15 $(B)/plots
+$(B)/plots/fig15.svg: $(B)/plots/fig14.svg
+	@test -f $@ || ./$(B)/aeroel-plots fig14,fig15 $(B)/plots
+
+# The figures, made $(JOBS) at a time, and the SVG and CSV checks of
+# tests/test_cli.sh on them (not in make test: about 45 s of computing; CI
+# runs it)
+plots-check:
+	$(MAKE) -j$(JOBS) plots
+	PLOTS_ONLY=1 PLOTS=$(B)/plots sh tests/test_cli.sh
 
 # The tests under AddressSanitizer and UndefinedBehaviorSanitizer.
 sanitize: | $(B)

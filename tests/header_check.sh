@@ -13,7 +13,7 @@ try() {   # description, command...
 for cc in gcc clang; do
     command -v $cc > /dev/null || continue
     for st in "" "-DAEROEL_STATIC"; do
-        try "$cc C99 $st" $cc -std=c99 -Wall -Wextra -pedantic -Werror -O2 $st -I. -c "$T/a.c" -o "$T/a.o"
+        try "$cc C99 $st" $cc -std=c99 -Wall -Wextra -pedantic -Werror -O2 $st -I. -c "$T/a.c" -o "$T/$cc$st.o"
     done
 done
 for cxx in g++ clang++; do
@@ -22,8 +22,13 @@ for cxx in g++ clang++; do
         try "$cxx C++11 $st" $cxx -std=c++11 -Wall -Wextra -pedantic -Werror -O2 $st -I. -c "$T/a.cpp" -o "$T/b.o"
     done
 done
-if command -v nm > /dev/null && cc -std=c99 -O2 -I. -c "$T/a.c" -o "$T/a.o" 2> /dev/null; then
-    w=$(nm "$T/a.o" | awk '$2 ~ /^[BbDd]$/ {print $3}' | tr '\n' ' ')
+# the symbols of the first C object above with external functions (it is the
+# same header whichever compiler made it); cc makes one if none did
+obj=""
+for o in "$T/gcc.o" "$T/clang.o"; do [ -f "$o" ] && { obj=$o; break; }; done
+if [ -z "$obj" ] && cc -std=c99 -O2 -I. -c "$T/a.c" -o "$T/a.o" 2> /dev/null; then obj="$T/a.o"; fi
+if command -v nm > /dev/null && [ -n "$obj" ]; then
+    w=$(nm "$obj" | awk '$2 ~ /^[BbDd]$/ {print $3}' | tr '\n' ' ')
     try "no writable global state ($w)" test -z "$w"
 fi
 echo "$pass passed, $fail failed"

@@ -10,36 +10,99 @@
 #                           input that ever crashed or hung (optional)
 #   AEROEL=build/aeroel     the command-line driver (tests/test_cli.sh)
 #   PLOTS=build/plots       the SVG plots to check (optional)
+#   JOBS=2                  suites run side by side (default 1); with more
+#                           than one the library's groups, and the driver's
+#                           wing files, run as two suites each
+#   START=$(date +%s.%N)    the time the wall clock counts from (default:
+#                           when this script starts; make test sets it)
+# The suites start in the order below, JOBS at a time. Each suite's output
+# stays in one piece: the first suite still running streams its output as
+# it comes, the others' is held until their turn. A line per suite sums it
+# ("== NAME: N passed, N failed (S s)"); before the closing line, the wall
+# time.
 TESTS=${TESTS:-build/tests}
-total_p=0; total_f=0; status=0
-T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
-suite() {   # name, command...
-    name=$1; shift
-    "$@" > "$T/out" 2>&1
-    rc=$?
-    cat "$T/out"
-    line=$(tail -n 1 "$T/out")
-    p=$(echo "$line" | sed -n 's/^\([0-9][0-9]*\) passed, \([0-9][0-9]*\) failed.*/\1/p')
-    f=$(echo "$line" | sed -n 's/^\([0-9][0-9]*\) passed, \([0-9][0-9]*\) failed.*/\2/p')
-    if [ -z "$p" ]; then p=0; f=1; echo "$name: no closing line (exit status $rc)"; fi
-    if [ "$rc" -ne 0 ] && [ "$f" -eq 0 ]; then f=1; echo "$name: exit status $rc"; fi
-    echo "== $name: $p passed, $f failed"
-    total_p=$((total_p + p)); total_f=$((total_f + f))
+JOBS=${JOBS:-1}
+T=$(mktemp -d); trap 'rm -rf "$T"' EXIT INT TERM
+now() { d=$(date +%s.%N 2>/dev/null); case $d in *[!0-9.]*|"") date +%s ;; *) echo "$d" ;; esac; }
+START=${START:-$(now)}
+case $START in *[!0-9.]*|"") START=$(now) ;; esac
+n=0
+quote() { printf "'%s' " "$(printf '%s' "$1" | sed "s/'/'\\\\''/g")"; }
+add() {   # name, command...: a suite, run later by "sh $T/N.cmd"
+    n=$((n + 1))
+    printf '%s\n' "$1" > "$T/$n.name"; shift
+    for a in "$@"; do quote "$a"; done > "$T/$n.cmd"
 }
-suite "library" "$TESTS"
-[ -n "$SWEEP" ] && suite "sweep matrix" "$SWEEP"
-[ -n "$SVG" ] && suite "SVG writer" "$SVG"
+if [ "$JOBS" -gt 1 ]; then   # the longest first; two halves of about equal time
+    add "library (paper: table 6, fig. 13; exact, possio, structure, eig)" \
+        "$TESTS" paper-table6 paper-fig13 exact possio structure eig
+    add "library (paper: trends, limits; indicial, aero, response, alloc)" \
+        "$TESTS" paper-trends paper-limits indicial aero response alloc
+else
+    add "library" "$TESTS"
+fi
+if [ "$JOBS" -gt 1 ]; then
+    add "command-line driver (wing files 1/2, the other tests)" env CLI_PART=1/2 sh tests/test_cli.sh
+    add "command-line driver (wing files 2/2)" env CLI_PART=2/2 sh tests/test_cli.sh
+else
+    add "command-line driver" sh tests/test_cli.sh
+fi
+add "header" sh tests/header_check.sh
+[ -n "$SWEEP" ] && add "sweep matrix" "$SWEEP"
 if [ -n "$THREADS" ]; then
-    if [ -x "$THREADS" ]; then suite "threads" "$THREADS"; else echo "threads: not built (no pthreads), skipped"; fi
+    if [ -x "$THREADS" ]; then add "threads" "$THREADS"; else echo "threads: not built (no pthreads), skipped"; fi
 fi
 if [ -n "$FUZZ" ]; then
     for t in linalg api wing analysis; do
-        case $t in wing|analysis) seeds="tests/fuzz/regress/wing examples/wings" ;;
-                   *) seeds="tests/fuzz/regress/$t" ;; esac
-        suite "fuzz regressions ($t)" "$FUZZ-$t" $seeds
+        case $t in wing|analysis) add "fuzz regressions ($t)" "$FUZZ-$t" tests/fuzz/regress/wing examples/wings ;;
+                   *) add "fuzz regressions ($t)" "$FUZZ-$t" "tests/fuzz/regress/$t" ;; esac
     done
 fi
-suite "header" sh tests/header_check.sh
-suite "command-line driver" sh tests/test_cli.sh
+[ -n "$SVG" ] && add "SVG writer" "$SVG"
+
+start() {   # suite number: runs in the background, N.rc appears when it ends
+    now > "$T/$1.t0"; : > "$T/$1.out"
+    ( sh "$T/$1.cmd" > "$T/$1.out" 2>&1; rc=$?; now > "$T/$1.t1"; echo $rc > "$T/$1.rc.tmp"; mv "$T/$1.rc.tmp" "$T/$1.rc" ) &
+}
+show() {    # suite number: prints what is new in its output since the last call
+    size=$(($(wc -c < "$T/$1.out")))
+    if [ "$size" -gt "$shown" ]; then
+        tail -c +$((shown + 1)) "$T/$1.out" | head -c $((size - shown))
+        shown=$size
+    fi
+}
+total_p=0; total_f=0
+summary() { # suite number: its closing line, added to the totals
+    name=$(cat "$T/$1.name"); rc=$(cat "$T/$1.rc")
+    line=$(tail -n 1 "$T/$1.out")
+    p=$(echo "$line" | sed -n 's/^\([0-9][0-9]*\) passed, \([0-9][0-9]*\) failed.*/\1/p')
+    f=$(echo "$line" | sed -n 's/^\([0-9][0-9]*\) passed, \([0-9][0-9]*\) failed.*/\2/p')
+    # a last line without its newline (a crash) would run into ours
+    [ -n "$(tail -c 1 "$T/$1.out")" ] && echo
+    if [ -z "$p" ]; then p=0; f=1; echo "$name: no closing line (exit status $rc)"; fi
+    if [ "$rc" -ne 0 ] && [ "$f" -eq 0 ]; then f=1; echo "$name: exit status $rc"; fi
+    s=$(awk -v a="$(cat "$T/$1.t0")" -v b="$(cat "$T/$1.t1")" 'BEGIN { printf "%.1f", b - a }')
+    echo "== $name: $p passed, $f failed ($s s)"
+    total_p=$((total_p + p)); total_f=$((total_f + f))
+}
+
+next=1; head=1; shown=0
+while [ "$head" -le "$n" ]; do
+    running=0; i=$head
+    while [ "$i" -lt "$next" ]; do [ -f "$T/$i.rc" ] || running=$((running + 1)); i=$((i + 1)); done
+    while [ "$next" -le "$n" ] && [ "$running" -lt "$JOBS" ]; do
+        start "$next"; next=$((next + 1)); running=$((running + 1))
+    done
+    while [ "$head" -lt "$next" ] && [ -f "$T/$head.rc" ]; do   # ended: the rest of it, then its sum
+        show "$head"; summary "$head"; head=$((head + 1)); shown=0
+    done
+    if [ "$head" -lt "$next" ]; then
+        show "$head"
+        sleep 0.2 2>/dev/null || sleep 1
+    fi
+done
+wait
+s=$(awk -v a="$START" -v b="$(now)" 'BEGIN { printf "%.1f", b - a }')
+echo "wall time: $s s ($n suites, $JOBS at a time)"
 echo "$total_p passed, $total_f failed"
 [ "$total_f" -eq 0 ]

@@ -6,6 +6,9 @@
 #   WINGS=examples/wings  PLOTS=build/plots    # optional overrides
 #   PLOTS_ONLY=1 PLOTS=build/plots sh tests/test_cli.sh   # section 4 alone
 #                                              (make plots-check)
+#   CLI_PART=1/2, CLI_PART=2/2                 # the wing files of section 1
+#                  split in two (every 2nd); part 1 also runs the rest: the
+#                  two parts side by side are the whole (make test)
 #
 # 1. every file in examples/wings/: modes, flutter, divergence, vg (+ SVG)
 #    exit 0 and print the specified format;
@@ -21,6 +24,12 @@ AEROEL=${AEROEL:-build/aeroel}
 WINGS=${WINGS:-examples/wings}
 PLOTS=${PLOTS:-}
 PLOTS_ONLY=${PLOTS_ONLY:-}
+CLI_PART=${CLI_PART:-1/1}
+part_k=${CLI_PART%/*}; part_n=${CLI_PART#*/}
+case $part_k/$part_n in *[!0-9/]*|/*|*/) part_n=0 ;; esac
+if [ "$part_n" -lt 1 ] || [ "$part_k" -lt 1 ] || [ "$part_k" -gt "$part_n" ]; then
+    echo "test_cli: CLI_PART '$CLI_PART' is not K/N with 1 <= K <= N"; echo "0 passed, 1 failed"; exit 1
+fi
 pass=0
 fail=0
 T=$(mktemp -d "${TMPDIR:-/tmp}/aeroel_cli.XXXXXX") || exit 1
@@ -169,6 +178,7 @@ nfiles=0
 for f in "$WINGS"/*.ini; do
     [ -f "$f" ] || continue
     nfiles=$((nfiles + 1))
+    [ $(((nfiles - 1) % part_n + 1)) -eq "$part_k" ] || continue   # CLI_PART
     b=$(basename "$f" .ini)
     run "$T/o" "$T/e" modes "$f";                  rc=$?
     check "$b: modes exits 0 ($(head -c 200 "$T/e"))" [ $rc -eq 0 ]
@@ -185,6 +195,8 @@ for f in "$WINGS"/*.ini; do
     check "$b: vg output format" vg_format "$T/o" 9
     check "$b: vg SVG well-formed with 3 series per panel" svg_check "$T/$b.svg" 6
 done
+# the rest runs in part 1
+if [ "$part_k" -eq 1 ]; then
 check "examples/wings holds the wing files (found $nfiles)" [ "$nfiles" -ge 31 ]
 
 # one Mach number
@@ -423,11 +435,12 @@ else
     check "response not available: exit 1 with one line" [ $rc -eq 1 ] && [ "$(wc -l <"$T/e" | tr -d ' ')" = 1 ]
 fi
 
+fi  # part 1
 fi  # PLOTS_ONLY
 
 # ---------------------------------------------------------- 4. plots ---
 if [ -n "$PLOTS_ONLY" ] && [ ! -d "$PLOTS" ]; then bad "PLOTS_ONLY: no directory '$PLOTS'"; fi
-if [ -n "$PLOTS" ] && [ -d "$PLOTS" ]; then
+if [ -n "$PLOTS" ] && [ -d "$PLOTS" ] && [ "$part_k" -eq 1 ]; then
     for s in "$PLOTS"/*.svg; do
         [ -f "$s" ] || continue
         check "$(basename "$s") well-formed with its series" svg_check "$s" 0
