@@ -18,7 +18,7 @@ TEST_BINS = $(B)/tests $(B)/aeroel $(B)/sweep-matrix $(B)/svg-check $(B)/thread-
             $(FUZZ_TARGETS:%=$(B)/fuzz-replay-%)
 JOBS    ?= 2
 
-.PHONY: all run test test-lib test-cli plots plots-check sanitize valgrind bench clean indicial-table sweep-check fuzz lint tsan parallel
+.PHONY: all run test test-lib test-cli plots plots-check header-check sanitize valgrind bench clean indicial-table sweep-check fuzz lint tsan parallel
 all: $(EXAMPLES) $(B)/tests $(B)/sweep-matrix $(B)/svg-check
 
 $(B):
@@ -80,14 +80,22 @@ run: $(B)/structure $(B)/tn2121
 
 # Every test (the README's test command): the programs built $(JOBS) at a
 # time, then the suites of tests/run_all.sh, $(JOBS) at a time; the wall time
-# since make test started, then the last line "N passed, N failed". The
-# paper's figures are checked by make plots-check, the whole sweep matrix by
-# make sweep-check (CI runs both).
+# since make test started, then the last line "N passed, N failed". Three
+# checks run in their own targets, which CI runs, to keep it under a minute:
+# make plots-check (the paper's figures, about 45 s of computing), make
+# sweep-check (the whole sweep matrix, minutes) and make header-check
+# (aeroel.h compiled nine times by every compiler present, C99 and C++,
+# about 15 s).
 test:
 	@START=$$(date +%s.%N 2>/dev/null); \
 	$(MAKE) -j$(JOBS) $(TEST_BINS) && \
 	START=$$START JOBS=$(JOBS) TESTS=$(B)/tests SWEEP=$(B)/sweep-matrix SVG=$(B)/svg-check \
-	    FUZZ=$(B)/fuzz-replay AEROEL=$(B)/aeroel THREADS=$(B)/thread-check sh tests/run_all.sh
+	    FUZZ=$(B)/fuzz-replay AEROEL=$(B)/aeroel THREADS=$(B)/thread-check HEADER= sh tests/run_all.sh
+
+# aeroel.h warning-free (-Werror) under gcc, clang, g++ and clang++, with and
+# without AEROEL_STATIC, and no writable global state
+header-check:
+	sh tests/header_check.sh
 
 # the parallel parametric study (OpenMP where the compiler has it)
 parallel: | $(B)
@@ -160,7 +168,7 @@ sanitize: | $(B)
 	    $(CC) -std=c99 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all \
 	        tests/fuzz/fuzz_$$t.c tests/fuzz/standalone.c -o $(B)/fuzz-san-$$t $(LDLIBS) || exit 1; done
 	TESTS=$(B)/tests-san SWEEP=$(B)/sweep-matrix-san FUZZ=$(B)/fuzz-san AEROEL=$(B)/aeroel-san \
-	    sh tests/run_all.sh
+	    HEADER= sh tests/run_all.sh
 
 valgrind: $(B)/tests
 	valgrind --error-exitcode=1 --leak-check=full -q ./$(B)/tests

@@ -10,6 +10,9 @@
 #                           input that ever crashed or hung (optional)
 #   AEROEL=build/aeroel     the command-line driver (tests/test_cli.sh)
 #   PLOTS=build/plots       the SVG plots to check (optional)
+#   HEADER=tests/header_check.sh  the header compiled by every compiler, C
+#                           and C++ (the default; HEADER= leaves it out:
+#                           make test does, make header-check runs it)
 #   JOBS=2                  suites run side by side (default 1); with more
 #                           than one the library's groups, and the driver's
 #                           wing files, run as two suites each
@@ -21,6 +24,7 @@
 # ("== NAME: N passed, N failed (S s)"); before the closing line, the wall
 # time.
 TESTS=${TESTS:-build/tests}
+HEADER=${HEADER-tests/header_check.sh}
 JOBS=${JOBS:-1}
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT INT TERM
 now() { d=$(date +%s.%N 2>/dev/null); case $d in *[!0-9.]*|"") date +%s ;; *) echo "$d" ;; esac; }
@@ -47,7 +51,7 @@ if [ "$JOBS" -gt 1 ]; then
 else
     add "command-line driver" sh tests/test_cli.sh
 fi
-add "header" sh tests/header_check.sh
+[ -n "$HEADER" ] && add "header" sh "$HEADER"
 [ -n "$SWEEP" ] && add "sweep matrix" "$SWEEP"
 if [ -n "$THREADS" ]; then
     if [ -x "$THREADS" ]; then add "threads" "$THREADS"; else echo "threads: not built (no pthreads), skipped"; fi
@@ -98,7 +102,7 @@ while [ "$head" -le "$n" ]; do
     done
     if [ "$head" -lt "$next" ]; then
         show "$head"
-        sleep 0.2 2>/dev/null || sleep 1
+        sleep 0.5 2>/dev/null || sleep 1
     fi
 done
 wait
