@@ -7,12 +7,28 @@ TESTS   = tests/run.c tests/test_structure.c tests/test_exact.c tests/test_eig.c
 EXAMPLES = $(B)/structure $(B)/embed $(B)/parallel-serial $(B)/response $(B)/aeroel $(B)/tn2121 $(B)/aeroel-plots
 CLI_DEPS = aeroel.h examples/aeroel_cli.h
 FIGS    = fig3 fig5 fig6 fig13 fig14 fig15 loads
+# The implementation compiled once, linked into the test programs (each
+# defines AEROEL_IMPLEMENTATION itself unless built with AEROEL_SEPARATE_IMPL)
+IMPL    = $(B)/aeroel-impl.o
+SEP     = -DAEROEL_SEPARATE_IMPL
+TEST_OBJS = $(TESTS:tests/%.c=$(B)/obj/%.o)
+FUZZ_TARGETS = linalg api wing analysis
+# the programs make test runs; built -j$(JOBS), the suites run $(JOBS) at a time
+TEST_BINS = $(B)/tests $(B)/aeroel $(B)/sweep-matrix $(B)/svg-check $(B)/thread-check \
+            $(B)/eig-blocked-check $(B)/manual $(B)/manual-cpp $(FUZZ_TARGETS:%=$(B)/fuzz-replay-%)
+JOBS    ?= 2
 
-.PHONY: install uninstall all run test test-lib test-cli plots sanitize valgrind bench clean indicial-table sweep-check fuzz lint tsan parallel
+.PHONY: install uninstall all run test test-lib test-cli plots plots-check header-check sanitize valgrind bench clean indicial-table sweep-check fuzz lint tsan parallel
 all: $(EXAMPLES) $(B)/tests $(B)/sweep-matrix $(B)/svg-check $(B)/eig-blocked-check
 
 $(B):
 	@mkdir -p $(B)
+
+$(B)/obj:
+	@mkdir -p $(B)/obj
+
+$(IMPL): tests/aeroel_impl.c aeroel.h | $(B)
+	$(CC) $(CFLAGS) -c tests/aeroel_impl.c -o $@
 
 $(B)/structure: examples/structure.c aeroel.h | $(B)
 	$(CC) $(CFLAGS) -I. examples/structure.c -o $@ $(LDLIBS)
@@ -26,37 +42,47 @@ $(B)/embed: examples/embed.c aeroel.h | $(B)
 $(B)/response: examples/response.c aeroel.h | $(B)
 	$(CC) $(CFLAGS) -I. examples/response.c -o $@ $(LDLIBS)
 
-$(B)/aeroel: examples/aeroel.c $(CLI_DEPS) | $(B)
-	$(CC) $(CFLAGS) -I. examples/aeroel.c -o $@ $(LDLIBS)
+$(B)/aeroel: examples/aeroel.c $(CLI_DEPS) $(IMPL) | $(B)
+	$(CC) $(CFLAGS) $(SEP) -I. examples/aeroel.c $(IMPL) -o $@ $(LDLIBS)
 
 $(B)/tn2121: examples/tn2121.c $(CLI_DEPS) | $(B)
 	$(CC) $(CFLAGS) -I. examples/tn2121.c -o $@ $(LDLIBS)
 
-$(B)/aeroel-plots: examples/plots.c $(CLI_DEPS) | $(B)
-	$(CC) $(CFLAGS) -I. examples/plots.c -o $@ $(LDLIBS)
+$(B)/aeroel-plots: examples/plots.c $(CLI_DEPS) $(IMPL) | $(B)
+	$(CC) $(CFLAGS) $(SEP) -I. examples/plots.c $(IMPL) -o $@ $(LDLIBS)
 
-$(B)/tests: $(TESTS) tests/test.h tests/theodorsen.h tests/indicial_fit.h aeroel.h | $(B)
-	$(CC) $(CFLAGS) -I. $(TESTS) -o $@ $(LDLIBS)
+# one object per test file, so that make -j compiles them side by side
+$(B)/obj/%.o: tests/%.c tests/test.h tests/theodorsen.h tests/indicial_fit.h aeroel.h | $(B)/obj
+	$(CC) $(CFLAGS) $(SEP) -I. -c $< -o $@
+
+$(B)/tests: $(TEST_OBJS) $(IMPL)
+	$(CC) $(CFLAGS) $(TEST_OBJS) $(IMPL) -o $@ $(LDLIBS)
 
 # the fuzz targets replaying their regression inputs (and the wing files)
-FUZZ_TARGETS = linalg api wing analysis
-$(B)/fuzz-replay-%: tests/fuzz/fuzz_%.c tests/fuzz/standalone.c tests/fuzz/fuzz.h $(CLI_DEPS) | $(B)
-	$(CC) $(CFLAGS) tests/fuzz/fuzz_$*.c tests/fuzz/standalone.c -o $@ $(LDLIBS)
+$(B)/fuzz-replay-%: tests/fuzz/fuzz_%.c tests/fuzz/fuzz_wing.c tests/fuzz/standalone.c tests/fuzz/fuzz.h $(CLI_DEPS) $(IMPL) | $(B)
+	$(CC) $(CFLAGS) $(SEP) tests/fuzz/fuzz_$*.c tests/fuzz/standalone.c $(IMPL) -o $@ $(LDLIBS)
 
 # the thread test needs POSIX threads; without them make test goes on without it
-$(B)/thread-check: tests/test_threads.c aeroel.h | $(B)
-	-$(CC) $(CFLAGS) -pthread tests/test_threads.c -o $@ $(LDLIBS)
+$(B)/thread-check: tests/test_threads.c aeroel.h $(IMPL) | $(B)
+	-$(CC) $(CFLAGS) $(SEP) -pthread tests/test_threads.c $(IMPL) -o $@ $(LDLIBS)
+
+# the manual's example, as C and (where a C++ compiler is) as C++, warning-free
+CXX ?= c++
+$(B)/manual: examples/manual.c aeroel.h | $(B)
+	$(CC) $(CFLAGS) -Werror -I. examples/manual.c -o $@ $(LDLIBS)
+$(B)/manual-cpp: examples/manual.c aeroel.h | $(B)
+	-$(CXX) -x c++ -std=c++11 -O2 -Wall -Wextra -pedantic -Werror -I. examples/manual.c -o $@ $(LDLIBS)
 
 # the eigensolver's blocked paths against the unblocked ones (static
-# functions of aeroel.h, hence a program of its own)
+# functions of aeroel.h, hence a program with its own implementation)
 $(B)/eig-blocked-check: tests/test_eig_blocked.c tests/test.h aeroel.h | $(B)
 	$(CC) $(CFLAGS) tests/test_eig_blocked.c -o $@ $(LDLIBS)
 
-$(B)/svg-check: tests/test_svg.c $(CLI_DEPS) | $(B)
-	$(CC) $(CFLAGS) tests/test_svg.c -o $@ $(LDLIBS)
+$(B)/svg-check: tests/test_svg.c $(CLI_DEPS) $(IMPL) | $(B)
+	$(CC) $(CFLAGS) $(SEP) tests/test_svg.c $(IMPL) -o $@ $(LDLIBS)
 
-$(B)/sweep-matrix: tests/sweep_matrix.c aeroel.h | $(B)
-	$(CC) $(CFLAGS) tests/sweep_matrix.c -o $@ $(LDLIBS)
+$(B)/sweep-matrix: tests/sweep_matrix.c aeroel.h $(IMPL) | $(B)
+	$(CC) $(CFLAGS) $(SEP) tests/sweep_matrix.c $(IMPL) -o $@ $(LDLIBS)
 
 # The main job: the NACA TN-2121 validation table, after the structural
 # validation (Table 2, Table 5 versus ply angle).
@@ -64,12 +90,25 @@ run: $(B)/structure $(B)/tn2121
 	./$(B)/structure
 	./$(B)/tn2121
 
-# Every test: the library's, then the command-line driver's (whose last line
-# sums both).
-test: $(B)/tests $(B)/aeroel $(B)/sweep-matrix $(B)/svg-check $(B)/thread-check $(B)/eig-blocked-check $(FUZZ_TARGETS:%=$(B)/fuzz-replay-%) plots
-	TESTS=$(B)/tests SWEEP=$(B)/sweep-matrix SVG=$(B)/svg-check FUZZ=$(B)/fuzz-replay AEROEL=$(B)/aeroel \
-	    EIGBLK=$(B)/eig-blocked-check \
-	    THREADS=$(B)/thread-check PLOTS=$(B)/plots sh tests/run_all.sh
+# Every test (the README's test command): the programs built $(JOBS) at a
+# time, then the suites of tests/run_all.sh, $(JOBS) at a time; the wall time
+# since make test started, then the last line "N passed, N failed". Three
+# checks run in their own targets, which CI runs, to keep it under a minute:
+# make plots-check (the paper's figures, about 45 s of computing), make
+# sweep-check (the whole sweep matrix, minutes) and make header-check
+# (aeroel.h compiled nine times by every compiler present, C99 and C++,
+# about 15 s).
+test:
+	@START=$$(date +%s.%N 2>/dev/null); \
+	$(MAKE) -j$(JOBS) $(TEST_BINS) && \
+	START=$$START JOBS=$(JOBS) TESTS=$(B)/tests SWEEP=$(B)/sweep-matrix SVG=$(B)/svg-check \
+	    FUZZ=$(B)/fuzz-replay AEROEL=$(B)/aeroel THREADS=$(B)/thread-check EIGBLK=$(B)/eig-blocked-check \
+	    MANUAL="$(B)/manual $(B)/manual-cpp" HEADER= sh tests/run_all.sh
+
+# aeroel.h warning-free (-Werror) under gcc, clang, g++ and clang++, with and
+# without AEROEL_STATIC, and no writable global state
+header-check:
+	sh tests/header_check.sh
 
 # the parallel parametric study (OpenMP where the compiler has it)
 parallel: | $(B)
@@ -100,8 +139,8 @@ sweep-check: $(B)/sweep-matrix
 test-lib: $(B)/tests
 	./$(B)/tests
 
-test-cli: $(B)/aeroel plots
-	PLOTS=$(B)/plots AEROEL=$(B)/aeroel sh tests/test_cli.sh
+test-cli: $(B)/aeroel
+	AEROEL=$(B)/aeroel sh tests/test_cli.sh
 
 # One SVG (and its CSV) per paper figure the model covers.
 plots: $(FIGS:%=$(B)/plots/%.svg)
@@ -109,6 +148,26 @@ plots: $(FIGS:%=$(B)/plots/%.svg)
 $(B)/plots/%.svg: $(B)/aeroel-plots
 	@mkdir -p $(B)/plots
 	./$(B)/aeroel-plots $* $(B)/plots
+
+# fig5 and fig6 (fig14 and fig15) plot the Mach number and the frequency of
+# the same instabilities: one run writes both
+$(B)/plots/fig5.svg: $(B)/aeroel-plots
+	@mkdir -p $(B)/plots
+	./$(B)/aeroel-plots fig5,fig6 $(B)/plots
+$(B)/plots/fig6.svg: $(B)/plots/fig5.svg
+	@test -f $@ || ./$(B)/aeroel-plots fig5,fig6 $(B)/plots
+$(B)/plots/fig14.svg: $(B)/aeroel-plots
+	@mkdir -p $(B)/plots
+	./$(B)/aeroel-plots fig14,fig15 $(B)/plots
+$(B)/plots/fig15.svg: $(B)/plots/fig14.svg
+	@test -f $@ || ./$(B)/aeroel-plots fig14,fig15 $(B)/plots
+
+# The figures, made $(JOBS) at a time, and the SVG and CSV checks of
+# tests/test_cli.sh on them (not in make test: about 45 s of computing; CI
+# runs it)
+plots-check:
+	$(MAKE) -j$(JOBS) plots
+	PLOTS_ONLY=1 PLOTS=$(B)/plots sh tests/test_cli.sh
 
 # The tests under AddressSanitizer and UndefinedBehaviorSanitizer.
 sanitize: | $(B)
@@ -125,7 +184,7 @@ sanitize: | $(B)
 	        tests/fuzz/fuzz_$$t.c tests/fuzz/standalone.c -o $(B)/fuzz-san-$$t $(LDLIBS) || exit 1; done
 	TESTS=$(B)/tests-san SWEEP=$(B)/sweep-matrix-san FUZZ=$(B)/fuzz-san AEROEL=$(B)/aeroel-san \
 	    EIGBLK=$(B)/eig-blocked-check-san \
-	    sh tests/run_all.sh
+	    HEADER= sh tests/run_all.sh
 
 valgrind: $(B)/tests
 	valgrind --error-exitcode=1 --leak-check=full -q ./$(B)/tests

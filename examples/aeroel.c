@@ -14,7 +14,9 @@
 #include <unistd.h>
 #define CLI_HAVE_ISATTY 1
 #endif
+#ifndef AEROEL_SEPARATE_IMPL   /* make links one shared build of it (build/aeroel-impl.o) */
 #define AEROEL_IMPLEMENTATION
+#endif
 #include "aeroel.h"
 #include "aeroel_cli.h"
 

@@ -13,7 +13,7 @@ try() {   # description, command...
 for cc in gcc clang; do
     command -v $cc > /dev/null || continue
     for st in "" "-DAEROEL_STATIC"; do
-        try "$cc C99 $st" $cc -std=c99 -Wall -Wextra -pedantic -Werror -O2 $st -I. -c "$T/a.c" -o "$T/a.o"
+        try "$cc C99 $st" $cc -std=c99 -Wall -Wextra -pedantic -Werror -O2 $st -I. -c "$T/a.c" -o "$T/$cc$st.o"
     done
 done
 for cxx in g++ clang++; do
@@ -21,15 +21,6 @@ for cxx in g++ clang++; do
     for st in "" "-DAEROEL_STATIC"; do
         try "$cxx C++11 $st" $cxx -std=c++11 -Wall -Wextra -pedantic -Werror -O2 $st -I. -c "$T/a.cpp" -o "$T/b.o"
     done
-done
-# the manual's example (examples/manual.c, the code at the top of aeroel.h)
-# as C and as C++, warning-free, and what it prints: Goland, incompressible
-# with the 2-D slope, 137.6 m/s and 70.0 rad/s (the textbook's 137 m/s)
-for build in "gcc -std=c99 -x c" "g++ -std=c++11 -x c++" "clang -std=c99 -x c" "clang++ -std=c++11 -x c++"; do
-    set -- $build
-    command -v "$1" > /dev/null || continue
-    try "manual example: $build" $build -Wall -Wextra -pedantic -Werror -O2 -I. examples/manual.c -o "$T/manual" -lm
-    try "manual example ($1) prints the manual's line" sh -c "'$T/manual' | grep -qx 'flutter at 137.6 m\/s, 70.0 rad\/s (TD)'"
 done
 # make install into a staging directory, then the manual's example built
 # against the installed header through pkg-config
@@ -50,8 +41,13 @@ fi
 if command -v g++ > /dev/null; then
     try "driver as C++ (g++)" g++ -x c++ -std=c++11 -Wall -Wextra -pedantic -Werror -O1 -I. examples/aeroel.c -o "$T/drv" -lm
 fi
-if command -v nm > /dev/null && cc -std=c99 -O2 -I. -c "$T/a.c" -o "$T/a.o" 2> /dev/null; then
-    w=$(nm "$T/a.o" | awk '$2 ~ /^[BbDd]$/ {print $3}' | tr '\n' ' ')
+# the symbols of the first C object above with external functions (it is the
+# same header whichever compiler made it); cc makes one if none did
+obj=""
+for o in "$T/gcc.o" "$T/clang.o"; do [ -f "$o" ] && { obj=$o; break; }; done
+if [ -z "$obj" ] && cc -std=c99 -O2 -I. -c "$T/a.c" -o "$T/a.o" 2> /dev/null; then obj="$T/a.o"; fi
+if command -v nm > /dev/null && [ -n "$obj" ]; then
+    w=$(nm "$obj" | awk '$2 ~ /^[BbDd]$/ {print $3}' | tr '\n' ' ')
     try "no writable global state ($w)" test -z "$w"
 fi
 echo "$pass passed, $fail failed"

@@ -5,7 +5,9 @@
  * divergence and the stability search at small n. Every call must return
  * an error status or finite numbers, and the error record (st.error,
  * ae.error, aeroel_check_*) must agree with the status. */
+#ifndef AEROEL_SEPARATE_IMPL   /* make links one shared build of it (build/aeroel-impl.o) */
 #define AEROEL_IMPLEMENTATION
+#endif
 #include "../../aeroel.h"
 #include "fuzz.h"
 
