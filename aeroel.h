@@ -565,6 +565,80 @@ AEROEL_DEF int aeroel_state_matrix(aeroel_aeroelastic *ae, const aeroel_flow *fl
                                    double *A, int lda);
 
 /* ==========================================================================
+ *  6b. THE STRUCTURAL-SIZE RATIONAL EIGENPROBLEM
+ * ========================================================================== */
+/* Eliminating the velocities and the lag states from A X = lambda X, with
+ * A = [0 I 0; RK RC RE; FK FC D] (RK = -M^-1 K, RC = -M^-1 C, RE = M^-1 E of
+ * Eq. 59-62; FK, FC, D the lag rows): w = (lambda I - D)^-1 (FK + lambda FC) q,
+ * so every eigenvalue of A that is not an eigenvalue of D solves the n x n
+ * (n = ndof) problem
+ *   T(lambda) q = [RK + lambda RC - lambda^2 I
+ *                  + sum_g (HK_g + lambda HC_g) / (lambda - d_g)] q = 0.
+ * The d_g are the distinct lag poles: -U_n b_i / b for an exponential term,
+ * and for an oscillating pair (the 2 x 2 block r [-b, w; -w, -b] of D,
+ * r = U_n / b) the complex pair d = r (-b + i w), conj d. A pole is stored
+ * once, with Im d_g >= 0; one with Im d_g > 0 stands for the conjugate pair,
+ * the conjugate pole carrying the conjugate matrices conj(HK_g), conj(HC_g),
+ * so that T is real on the real axis. Complex numbers are interleaved
+ * (re, im); matrices are row-major n x n. The object owns its memory (one
+ * allocation in aeroel_rational_init; nothing allocates afterwards) and is
+ * scratch for aeroel_rational_newton: one object per thread. */
+typedef struct aeroel_rational {
+    int ndof;                   /* n */
+    int npole;                  /* distinct poles after aeroel_rational_form */
+    int maxpole;                /* capacity (nlag) */
+    int formed;                 /* 1 after a successful aeroel_rational_form */
+    aeroel_flow flow;           /* the flow it was formed at */
+    double *RK, *RC;            /* n x n, real */
+    double *pole;               /* npole complex d_g, Im >= 0 */
+    double *HK, *HC;            /* npole complex n x n matrices, HK + 2 n^2 g */
+    double *mem;                /* everything, and scratch */
+    int *piv;
+    int nstate;
+} aeroel_rational;
+
+/* Memory for the problems of ae's structure and model (ae must outlive rt). */
+AEROEL_DEF int aeroel_rational_init(aeroel_rational *rt, const aeroel_aeroelastic *ae);
+AEROEL_DEF void aeroel_rational_free(aeroel_rational *rt);
+
+/* RK, RC, d_g, HK_g, HC_g at a flow condition, read from aeroel_state_matrix
+ * (the same numbers, so T's eigenvalues are A's). Uses ae's scratch. */
+AEROEL_DEF int aeroel_rational_form(aeroel_rational *rt, aeroel_aeroelastic *ae,
+                                    const aeroel_flow *flow);
+
+/* T(lambda) and dT/dlambda (complex n x n each, interleaved; either may be
+ * NULL) at lambda = lambda[0] + i lambda[1], not at a pole. */
+AEROEL_DEF int aeroel_rational_eval(const aeroel_rational *rt, const double lambda[2], double *T,
+                                    double *dT);
+
+typedef struct aeroel_rational_info {
+    int factorizations;         /* LU factorizations of T */
+    double correction;          /* |last Newton correction of lambda| */
+    double backward_error;      /* ||T(lambda) x|| / (theta ||x||), theta =
+                                   ||RK|| + |lambda| ||RC|| + |lambda|^2 sqrt(n)
+                                   + sum_g (||HK_g|| + |lambda| ||HC_g||) /
+                                   |lambda - d_g| (Frobenius norms; both poles
+                                   of a pair) */
+} aeroel_rational_info;
+
+/* Refines an eigenpair of T by Newton's method (nonlinear inverse iteration:
+ * y = T(lambda)^-1 T'(lambda) x, lambda <- lambda - u^H x / u^H y, x <- y / u^H y,
+ * u the start vector; quadratic for a simple eigenvalue). lambda[2]: the
+ * start, out the eigenvalue. rtol: stop when the correction is below
+ * rtol max(|lambda|, omega_0) (omega_0 = 1e-3 sqrt(min_i |RK_ii|), a floor
+ * for lambda near 0), or when round-off stops the corrections from
+ * shrinking below 1e-8 of that; 0 gives 1e-12. x (n complex): the start
+ * vector (all zeros: one inverse-iteration step on a fixed vector picks it),
+ * out the right eigenvector, unit 2-norm, largest component real positive.
+ * y (may be NULL): the left eigenvector y^H T(lambda) = 0, scaled so that
+ * y^H T'(lambda) x = 1, whence d lambda / dp = -y^H (dT/dp) x for any
+ * parameter p. With y or info, one more factorization at the converged
+ * lambda refines x and gives y and the backward error. AEROEL_ERR_NOCONV
+ * after 50 corrections. */
+AEROEL_DEF int aeroel_rational_newton(aeroel_rational *rt, double lambda[2], double rtol, double *x,
+                                      double *y, aeroel_rational_info *info);
+
+/* ==========================================================================
  *  7. LINEAR ALGEBRA
  * ========================================================================== */
 /* Eigenvalues of a real n x n matrix (row-major, leading dimension lda >= n),
@@ -2942,6 +3016,518 @@ AEROEL_DEF int aeroel_state_matrix(aeroel_aeroelastic *ae, const aeroel_flow *fl
     for (i = 0; i < ns; i++)
         for (j = 0; j < ns; j++)
             if (!aeroel__finite(A[(size_t)i * lda + j])) return AEROEL_ERR_NONFINITE;
+    return AEROEL_OK;
+}
+
+/* ========================================================================== */
+/*  6b. THE STRUCTURAL-SIZE RATIONAL EIGENPROBLEM                               */
+/* ========================================================================== */
+/* Layout of rt->mem (n = ndof, P = maxpole, N = nstate):
+ *   RK, RC (n^2 each), pole (2P), HK, HC (2 n^2 P each),
+ *   Nr, Ni (n^2 P each): N_g = HK_g + d_g HC_g, the residue of T at d_g, from
+ *     (HK + lambda HC) / (lambda - d) = HC + (HK + d HC) / (lambda - d);
+ *   T0 (n^2) = RK + sum_g HC_g (both poles of a pair: 2 Re HC_g), so that
+ *     T(lambda) = T0 + lambda RC - lambda^2 I + sum_g N_g / (lambda - d_g),
+ *     T'(lambda) = RC - 2 lambda I - sum_g N_g / (lambda - d_g)^2;
+ *   norms (2P + 3): ||HK_g||, ||HC_g||, ||RK||, ||RC||, omega_0;
+ *   A (N^2), then Newton scratch: T, F = T', LU (2 n^2 each), 6 vectors (2n). */
+typedef struct aeroel__ratp {
+    double *T0, *Nr, *Ni, *nrm, *A, *T, *F, *LU, *v0, *v1, *v2, *v3, *v4, *v5;
+} aeroel__ratp;
+
+static void aeroel__rat_ptrs(const aeroel_rational *rt, aeroel__ratp *p)
+{
+    size_t n2 = (size_t)rt->ndof * rt->ndof, P = (size_t)rt->maxpole, n = (size_t)rt->ndof;
+    p->Nr = rt->HC + 2 * n2 * P;
+    p->Ni = p->Nr + n2 * P;
+    p->T0 = p->Ni + n2 * P;
+    p->nrm = p->T0 + n2;
+    p->A = p->nrm + 2 * P + 3;
+    p->T = p->A + (size_t)rt->nstate * rt->nstate;
+    p->F = p->T + 2 * n2;
+    p->LU = p->F + 2 * n2;
+    p->v0 = p->LU + 2 * n2;
+    p->v1 = p->v0 + 2 * n; p->v2 = p->v1 + 2 * n; p->v3 = p->v2 + 2 * n;
+    p->v4 = p->v3 + 2 * n; p->v5 = p->v4 + 2 * n;
+}
+
+AEROEL_DEF void aeroel_rational_free(aeroel_rational *rt)
+{
+    if (!rt) return;
+    if (rt->mem) AEROEL_FREE(rt->mem);
+    memset(rt, 0, sizeof *rt);
+}
+
+AEROEL_DEF int aeroel_rational_init(aeroel_rational *rt, const aeroel_aeroelastic *ae)
+{
+    size_t n, n2, P, nd_, ns;
+    if (!rt) return AEROEL_ERR_NULL;
+    memset(rt, 0, sizeof *rt);
+    if (!ae || !ae->mem || !ae->st) return AEROEL_ERR_NULL;
+    n = (size_t)ae->ndof; n2 = n * n; ns = (size_t)ae->nstate;
+    P = ae->nlag > 0 ? (size_t)ae->nlag : 1;
+    if (n < 1 || ae->nstate < 2 * ae->ndof) return AEROEL_ERR_SIZE;
+    nd_ = 2 * n2 + 2 * P + 4 * n2 * P + 2 * n2 * P + n2 + 2 * P + 3 + ns * ns + 6 * n2 + 12 * n;
+    rt->mem = (double *)AEROEL_MALLOC(sizeof(double) * nd_ + sizeof(int) * n);
+    if (!rt->mem) return AEROEL_ERR_NOMEM;
+    memset(rt->mem, 0, sizeof(double) * nd_);
+    rt->piv = (int *)(rt->mem + nd_);
+    rt->ndof = ae->ndof;
+    rt->nstate = ae->nstate;
+    rt->maxpole = (int)P;
+    rt->RK = rt->mem;
+    rt->RC = rt->RK + n2;
+    rt->pole = rt->RC + n2;
+    rt->HK = rt->pole + 2 * P;
+    rt->HC = rt->HK + 2 * n2 * P;
+    return AEROEL_OK;
+}
+
+/* H (complex n x n, part 0 re or 1 im) += c RE[:, s] F[r, :], for the K and
+ * C halves of lag row r of A at once (HK and HC); rows of zeros skipped */
+static void aeroel__rat_outer(int nd, const double *A, int lda, int s, int r, double c, double *HK,
+                              double *HC, int part)
+{
+    const double *fr = A + (size_t)r * lda;
+    int i, j, any = 0;
+    for (j = 0; j < 2 * nd && !any; j++) any = fr[j] != 0.0;
+    if (!any) return;
+    for (i = 0; i < nd; i++) {
+        double e = c * A[(size_t)(nd + i) * lda + s];
+        double *hk = HK + 2 * (size_t)i * nd + part, *hc = HC + 2 * (size_t)i * nd + part;
+        if (e == 0.0) continue;
+        for (j = 0; j < nd; j++) {
+            hk[2 * j] += e * fr[j];
+            hc[2 * j] += e * fr[nd + j];
+        }
+    }
+}
+
+static double aeroel__frob(size_t m, const double *a, size_t stride)
+{
+    double s = 0.0;
+    size_t i;
+    for (i = 0; i < m; i++) s += a[i * stride] * a[i * stride];
+    return sqrt(s);
+}
+
+/* The lag states of A (aeroel_state_matrix) are (input g, term k, Legendre
+ * m) at index 2 n + (g nlag + k) nleg + m; the term k of a pair is the cosine
+ * state, whose row has the sine partner (k + 1, column + nleg) at +r w. For
+ * a pair, with f = FK + lambda FC, mu = lambda - Re d, omega = Im d:
+ *   RE_c w_c + RE_s w_s = [mu (RE_c f_c + RE_s f_s) + omega (RE_c f_s - RE_s f_c)] / (mu^2 + omega^2),
+ * and mu / (mu^2 + omega^2) = (1/2) [1/(lambda - d) + 1/(lambda - conj d)],
+ * omega / (mu^2 + omega^2) = (-i/2) [1/(lambda - d) - 1/(lambda - conj d)]:
+ * the residue at d is (P - i Q) / 2, P = RE_c f_c + RE_s f_s, Q = RE_c f_s - RE_s f_c. */
+AEROEL_DEF int aeroel_rational_form(aeroel_rational *rt, aeroel_aeroelastic *ae,
+                                    const aeroel_flow *flow)
+{
+    aeroel__ratp p;
+    int nd, nl, ns, nlag, ninput, k, g, m, i, j, s_;
+    size_t n2;
+    double *A;
+    if (!rt || !ae || !flow || !rt->mem || !ae->mem) return AEROEL_ERR_NULL;
+    if (rt->ndof != ae->ndof || rt->nstate != ae->nstate) return AEROEL_ERR_SIZE;
+    rt->formed = 0;
+    rt->npole = 0;
+    aeroel__rat_ptrs(rt, &p);
+    A = p.A;
+    nd = ae->ndof; nl = ae->nleg; ns = ae->nstate; nlag = ae->nlag; ninput = ae->ninput;
+    n2 = (size_t)nd * nd;
+    if ((s_ = aeroel_state_matrix(ae, flow, A, ns)) != AEROEL_OK) return s_;
+    for (i = 0; i < nd; i++)
+        for (j = 0; j < nd; j++) {
+            rt->RK[(size_t)i * nd + j] = A[(size_t)(nd + i) * ns + j];
+            rt->RC[(size_t)i * nd + j] = A[(size_t)(nd + i) * ns + nd + j];
+        }
+    memset(rt->HK, 0, sizeof(double) * 4 * n2 * rt->maxpole);
+    for (k = 0; k < nlag; k++) {
+        int c0 = 2 * nd + k * nl, pair = k + 1 < nlag && A[(size_t)c0 * ns + c0 + nl] != 0.0;
+        double dr = A[(size_t)c0 * ns + c0], di = pair ? A[(size_t)c0 * ns + c0 + nl] : 0.0;
+        double *HK, *HC;
+        if (pair && !(di > 0.0 && A[(size_t)(c0 + nl) * ns + c0] == -di &&
+                      A[(size_t)(c0 + nl) * ns + c0 + nl] == dr))
+            return AEROEL_ERR_RANGE;    /* not the block of an oscillating pair */
+        for (g = 0; g < rt->npole; g++)  /* an equal pole is merged */
+            if (rt->pole[2 * g] == dr && rt->pole[2 * g + 1] == di) break;
+        if (g == rt->npole) {
+            if (g >= rt->maxpole) return AEROEL_ERR_SIZE;
+            rt->pole[2 * g] = dr; rt->pole[2 * g + 1] = di;
+            rt->npole++;
+        }
+        HK = rt->HK + 2 * n2 * g;
+        HC = rt->HC + 2 * n2 * g;
+        for (i = 0; i < ninput; i++)
+            for (m = 0; m < nl; m++) {
+                int c = 2 * nd + (i * nlag + k) * nl + m, s = c + nl;
+                if (!pair) {
+                    aeroel__rat_outer(nd, A, ns, c, c, 1.0, HK, HC, 0);
+                    continue;
+                }
+                aeroel__rat_outer(nd, A, ns, c, c, 0.5, HK, HC, 0);     /* P / 2 */
+                aeroel__rat_outer(nd, A, ns, s, s, 0.5, HK, HC, 0);
+                aeroel__rat_outer(nd, A, ns, c, s, -0.5, HK, HC, 1);    /* -Q / 2 */
+                aeroel__rat_outer(nd, A, ns, s, c, 0.5, HK, HC, 1);
+            }
+        if (pair) k++;
+    }
+    /* residues, T0, norms */
+    memcpy(p.T0, rt->RK, sizeof(double) * n2);
+    for (g = 0; g < rt->npole; g++) {
+        const double *HK = rt->HK + 2 * n2 * g, *HC = rt->HC + 2 * n2 * g;
+        double dr = rt->pole[2 * g], di = rt->pole[2 * g + 1], w = di != 0.0 ? 2.0 : 1.0;
+        double *Nr = p.Nr + n2 * g, *Ni = p.Ni + n2 * g;
+        size_t e;
+        for (e = 0; e < n2; e++) {
+            Nr[e] = HK[2 * e] + dr * HC[2 * e] - di * HC[2 * e + 1];
+            Ni[e] = HK[2 * e + 1] + dr * HC[2 * e + 1] + di * HC[2 * e];
+            p.T0[e] += w * HC[2 * e];
+        }
+        p.nrm[2 * g] = aeroel__frob(2 * n2, HK, 1);
+        p.nrm[2 * g + 1] = aeroel__frob(2 * n2, HC, 1);
+    }
+    p.nrm[2 * rt->maxpole] = aeroel__frob(n2, rt->RK, 1);
+    p.nrm[2 * rt->maxpole + 1] = aeroel__frob(n2, rt->RC, 1);
+    {
+        double dmin = INFINITY;
+        for (i = 0; i < nd; i++) {
+            double d = fabs(rt->RK[(size_t)i * nd + i]);
+            if (d > 0.0 && d < dmin) dmin = d;
+        }
+        p.nrm[2 * rt->maxpole + 2] = dmin < INFINITY ? 1e-3 * sqrt(dmin) : 1.0;
+    }
+    for (i = 0; i < rt->npole; i++)
+        if (!aeroel__finite(p.nrm[2 * i]) || !aeroel__finite(p.nrm[2 * i + 1])) return AEROEL_ERR_NONFINITE;
+    rt->flow = *flow;
+    rt->formed = 1;
+    return AEROEL_OK;
+}
+
+/* T and F = T' at lambda (either may be NULL) */
+static void aeroel__rat_eval(const aeroel_rational *rt, const aeroel__ratp *p, double lr, double li,
+                             double *T, double *F)
+{
+    int nd = rt->ndof, g, i;
+    size_t n2 = (size_t)nd * nd, e;
+    if (T)
+        for (e = 0; e < n2; e++) {
+            T[2 * e] = p->T0[e] + lr * rt->RC[e];
+            T[2 * e + 1] = li * rt->RC[e];
+        }
+    if (F)
+        for (e = 0; e < n2; e++) { F[2 * e] = rt->RC[e]; F[2 * e + 1] = 0.0; }
+    for (i = 0; i < nd; i++) {
+        e = (size_t)i * nd + i;
+        if (T) { T[2 * e] -= lr * lr - li * li; T[2 * e + 1] -= 2.0 * lr * li; }
+        if (F) { F[2 * e] -= 2.0 * lr; F[2 * e + 1] -= 2.0 * li; }
+    }
+    for (g = 0; g < rt->npole; g++) {
+        const double *Nr = p->Nr + n2 * g, *Ni = p->Ni + n2 * g;
+        double dr = rt->pole[2 * g], di = rt->pole[2 * g + 1];
+        /* c1 = 1 / (lambda - d), c2 = 1 / (lambda - conj d) */
+        double ar = lr - dr, ai = li - di, q = ar * ar + ai * ai;
+        double c1r = ar / q, c1i = -ai / q;
+        if (di == 0.0) {               /* real residue */
+            double s1r = c1r * c1r - c1i * c1i, s1i = 2.0 * c1r * c1i;
+            for (e = 0; e < n2; e++) {
+                if (T) { T[2 * e] += c1r * Nr[e]; T[2 * e + 1] += c1i * Nr[e]; }
+                if (F) { F[2 * e] -= s1r * Nr[e]; F[2 * e + 1] -= s1i * Nr[e]; }
+            }
+        } else {
+            /* c1 N + c2 conj N = (c1 + c2) Nr + i (c1 - c2) Ni */
+            double br = lr - dr, bi = li + di, q2 = br * br + bi * bi, c2r = br / q2, c2i = -bi / q2;
+            double s1r = c1r * c1r - c1i * c1i, s1i = 2.0 * c1r * c1i;
+            double s2r = c2r * c2r - c2i * c2i, s2i = 2.0 * c2r * c2i;
+            double alr = c1r + c2r, ali = c1i + c2i, ber = -(c1i - c2i), bei = c1r - c2r;
+            double gar = s1r + s2r, gai = s1i + s2i, der = -(s1i - s2i), dei = s1r - s2r;
+            for (e = 0; e < n2; e++) {
+                if (T) {
+                    T[2 * e] += alr * Nr[e] + ber * Ni[e];
+                    T[2 * e + 1] += ali * Nr[e] + bei * Ni[e];
+                }
+                if (F) {
+                    F[2 * e] -= gar * Nr[e] + der * Ni[e];
+                    F[2 * e + 1] -= gai * Nr[e] + dei * Ni[e];
+                }
+            }
+        }
+    }
+}
+
+AEROEL_DEF int aeroel_rational_eval(const aeroel_rational *rt, const double lambda[2], double *T,
+                                    double *dT)
+{
+    aeroel__ratp p;
+    int g;
+    if (!rt || !lambda || !rt->mem) return AEROEL_ERR_NULL;
+    if (!rt->formed) return AEROEL_ERR_VALUE;
+    if (!aeroel__finite(lambda[0]) || !aeroel__finite(lambda[1])) return AEROEL_ERR_NONFINITE;
+    for (g = 0; g < rt->npole; g++)
+        if (lambda[0] == rt->pole[2 * g] && fabs(lambda[1]) == rt->pole[2 * g + 1]) return AEROEL_ERR_VALUE;
+    aeroel__rat_ptrs(rt, &p);
+    aeroel__rat_eval(rt, &p, lambda[0], lambda[1], T, dT);
+    return AEROEL_OK;
+}
+
+/* LU with partial pivoting of a complex n x n matrix (interleaved); a zero
+ * pivot is replaced by tiny (an exact eigenvalue: the solves then return the
+ * null vector, scaled up) */
+static void aeroel__clu(int n, double *a, int *piv, double tiny)
+{
+    int i, j, k;
+    for (k = 0; k < n; k++) {
+        double best = -1.0, pr, pi, q, ir, ii;
+        int pk = k;
+        for (i = k; i < n; i++) {
+            double v = fabs(a[2 * ((size_t)i * n + k)]) + fabs(a[2 * ((size_t)i * n + k) + 1]);
+            if (v > best) { best = v; pk = i; }
+        }
+        piv[k] = pk;
+        if (pk != k)
+            for (j = 0; j < 2 * n; j++) {
+                double t = a[2 * (size_t)k * n + j];
+                a[2 * (size_t)k * n + j] = a[2 * (size_t)pk * n + j];
+                a[2 * (size_t)pk * n + j] = t;
+            }
+        pr = a[2 * ((size_t)k * n + k)]; pi = a[2 * ((size_t)k * n + k) + 1];
+        if (pr == 0.0 && pi == 0.0) { pr = a[2 * ((size_t)k * n + k)] = tiny; }
+        q = pr * pr + pi * pi;
+        ir = pr / q; ii = -pi / q;
+        for (i = k + 1; i < n; i++) {
+            double *ri = a + 2 * (size_t)i * n, *rk = a + 2 * (size_t)k * n;
+            double lr = ri[2 * k] * ir - ri[2 * k + 1] * ii, li = ri[2 * k] * ii + ri[2 * k + 1] * ir;
+            ri[2 * k] = lr; ri[2 * k + 1] = li;
+            if (lr == 0.0 && li == 0.0) continue;
+            for (j = k + 1; j < n; j++) {
+                ri[2 * j] -= lr * rk[2 * j] - li * rk[2 * j + 1];
+                ri[2 * j + 1] -= lr * rk[2 * j + 1] + li * rk[2 * j];
+            }
+        }
+    }
+}
+
+/* b <- T^-1 b (herm = 0) or T^-H b (herm = 1) from aeroel__clu */
+static void aeroel__clu_solve(int n, const double *a, const int *piv, double *b, int herm)
+{
+    int i, k;
+    if (!herm) {
+        for (k = 0; k < n; k++)
+            if (piv[k] != k) {
+                double t0 = b[2 * k], t1 = b[2 * k + 1];
+                b[2 * k] = b[2 * piv[k]]; b[2 * k + 1] = b[2 * piv[k] + 1];
+                b[2 * piv[k]] = t0; b[2 * piv[k] + 1] = t1;
+            }
+        for (i = 1; i < n; i++) {
+            const double *ri = a + 2 * (size_t)i * n;
+            double sr = b[2 * i], si = b[2 * i + 1];
+            for (k = 0; k < i; k++) {
+                sr -= ri[2 * k] * b[2 * k] - ri[2 * k + 1] * b[2 * k + 1];
+                si -= ri[2 * k] * b[2 * k + 1] + ri[2 * k + 1] * b[2 * k];
+            }
+            b[2 * i] = sr; b[2 * i + 1] = si;
+        }
+        for (i = n - 1; i >= 0; i--) {
+            const double *ri = a + 2 * (size_t)i * n;
+            double sr = b[2 * i], si = b[2 * i + 1], ur = ri[2 * i], ui = ri[2 * i + 1], q = ur * ur + ui * ui;
+            for (k = i + 1; k < n; k++) {
+                sr -= ri[2 * k] * b[2 * k] - ri[2 * k + 1] * b[2 * k + 1];
+                si -= ri[2 * k] * b[2 * k + 1] + ri[2 * k + 1] * b[2 * k];
+            }
+            b[2 * i] = (sr * ur + si * ui) / q;
+            b[2 * i + 1] = (si * ur - sr * ui) / q;
+        }
+        return;
+    }
+    /* U^H z = b, then L^H w = z, then undo the row swaps in reverse */
+    for (i = 0; i < n; i++) {
+        double sr = b[2 * i], si = b[2 * i + 1], ur = a[2 * ((size_t)i * n + i)], ui = -a[2 * ((size_t)i * n + i) + 1];
+        double q = ur * ur + ui * ui;
+        b[2 * i] = (sr * ur + si * ui) / q;
+        b[2 * i + 1] = (si * ur - sr * ui) / q;
+        sr = b[2 * i]; si = b[2 * i + 1];
+        for (k = i + 1; k < n; k++) {          /* b_k -= conj(U_ik) z_i */
+            double cr = a[2 * ((size_t)i * n + k)], ci = -a[2 * ((size_t)i * n + k) + 1];
+            b[2 * k] -= cr * sr - ci * si;
+            b[2 * k + 1] -= cr * si + ci * sr;
+        }
+    }
+    for (i = n - 1; i >= 0; i--) {
+        double sr = b[2 * i], si = b[2 * i + 1];
+        for (k = i + 1; k < n; k++) {          /* w_i -= conj(L_ki) w_k */
+            double cr = a[2 * ((size_t)k * n + i)], ci = -a[2 * ((size_t)k * n + i) + 1];
+            sr -= cr * b[2 * k] - ci * b[2 * k + 1];
+            si -= cr * b[2 * k + 1] + ci * b[2 * k];
+        }
+        b[2 * i] = sr; b[2 * i + 1] = si;
+    }
+    for (k = n - 1; k >= 0; k--)
+        if (piv[k] != k) {
+            double t0 = b[2 * k], t1 = b[2 * k + 1];
+            b[2 * k] = b[2 * piv[k]]; b[2 * k + 1] = b[2 * piv[k] + 1];
+            b[2 * piv[k]] = t0; b[2 * piv[k] + 1] = t1;
+        }
+}
+
+/* y = M x, complex n x n times complex n */
+static void aeroel__cmatvec(int n, const double *M, const double *x, double *y)
+{
+    int i, j;
+    for (i = 0; i < n; i++) {
+        const double *r = M + 2 * (size_t)i * n;
+        double sr = 0.0, si = 0.0;
+        for (j = 0; j < n; j++) {
+            sr += r[2 * j] * x[2 * j] - r[2 * j + 1] * x[2 * j + 1];
+            si += r[2 * j] * x[2 * j + 1] + r[2 * j + 1] * x[2 * j];
+        }
+        y[2 * i] = sr; y[2 * i + 1] = si;
+    }
+}
+
+/* u^H v */
+static void aeroel__cdot(int n, const double *u, const double *v, double *re, double *im)
+{
+    double sr = 0.0, si = 0.0;
+    int i;
+    for (i = 0; i < n; i++) {
+        sr += u[2 * i] * v[2 * i] + u[2 * i + 1] * v[2 * i + 1];
+        si += u[2 * i] * v[2 * i + 1] - u[2 * i + 1] * v[2 * i];
+    }
+    *re = sr; *im = si;
+}
+
+/* x <- x / s (complex s) */
+static void aeroel__cscale(int n, double *x, double sr, double si)
+{
+    double q = sr * sr + si * si;
+    int i;
+    for (i = 0; i < n; i++) {
+        double a = x[2 * i], b = x[2 * i + 1];
+        x[2 * i] = (a * sr + b * si) / q;
+        x[2 * i + 1] = (b * sr - a * si) / q;
+    }
+}
+
+/* unit 2-norm, the largest component real positive */
+static void aeroel__cnormalise(int n, double *x)
+{
+    double best = -1.0, br = 1.0, bi = 0.0, nrm = 0.0, a;
+    int i;
+    for (i = 0; i < n; i++) {
+        double m = x[2 * i] * x[2 * i] + x[2 * i + 1] * x[2 * i + 1];
+        nrm += m;
+        if (m > best) { best = m; br = x[2 * i]; bi = x[2 * i + 1]; }
+    }
+    if (!(nrm > 0.0)) return;
+    a = sqrt(best);
+    aeroel__cscale(n, x, br / a * sqrt(nrm), bi / a * sqrt(nrm));
+}
+
+/* the scale theta(lambda) of the backward error */
+static double aeroel__rat_theta(const aeroel_rational *rt, const aeroel__ratp *p, double lr, double li)
+{
+    double L = hypot(lr, li), th = p->nrm[2 * rt->maxpole] + L * p->nrm[2 * rt->maxpole + 1] +
+                                   L * L * sqrt((double)rt->ndof);
+    int g;
+    for (g = 0; g < rt->npole; g++) {
+        double dr = rt->pole[2 * g], di = rt->pole[2 * g + 1], h = p->nrm[2 * g] + L * p->nrm[2 * g + 1];
+        th += h / hypot(lr - dr, li - di);
+        if (di != 0.0) th += h / hypot(lr - dr, li + di);
+    }
+    return th;
+}
+
+#define AEROEL__NEWTON_MAX 50
+AEROEL_DEF int aeroel_rational_newton(aeroel_rational *rt, double lambda[2], double rtol, double *x,
+                                      double *y, aeroel_rational_info *info)
+{
+    aeroel__ratp p;
+    double lr, li, dprev = INFINITY, d = INFINITY, tiny, w0;
+    int n, i, it, auto_start = 1, done = 0;
+    size_t n2;
+    if (!rt || !lambda || !x || !rt->mem) return AEROEL_ERR_NULL;
+    if (!rt->formed) return AEROEL_ERR_VALUE;
+    if (!aeroel__finite(lambda[0]) || !aeroel__finite(lambda[1]) || !aeroel__finite(rtol))
+        return AEROEL_ERR_NONFINITE;
+    if (rtol < 0.0 || rtol >= 1.0) return AEROEL_ERR_VALUE;
+    if (rtol == 0.0) rtol = 1e-12;
+    aeroel__rat_ptrs(rt, &p);
+    n = rt->ndof;
+    n2 = (size_t)n * n;
+    w0 = p.nrm[2 * rt->maxpole + 2];
+    tiny = 1e-300;
+    lr = lambda[0]; li = lambda[1];
+    for (i = 0; i < 2 * n; i++) {
+        if (!aeroel__finite(x[i])) return AEROEL_ERR_NONFINITE;
+        if (x[i] != 0.0) auto_start = 0;
+    }
+    if (info) memset(info, 0, sizeof *info);
+    /* v0 = u (the normalisation u^H x = 1), v1 = F x, then T^-1 F x */
+    for (it = 0; it < AEROEL__NEWTON_MAX && !done; it++) {
+        double ur, ui, yr, yi, sc;
+        aeroel__rat_eval(rt, &p, lr, li, p.LU, p.F);
+        aeroel__clu(n, p.LU, rt->piv, tiny);
+        if (info) info->factorizations++;
+        if (auto_start) {              /* x = T^-1 e, e = (1, ..., 1) */
+            for (i = 0; i < n; i++) { x[2 * i] = 1.0; x[2 * i + 1] = 0.0; }
+            aeroel__clu_solve(n, p.LU, rt->piv, x, 0);
+            auto_start = 0;
+        }
+        if (it == 0) {
+            aeroel__cnormalise(n, x);
+            memcpy(p.v0, x, sizeof(double) * 2 * n);
+        }
+        aeroel__cmatvec(n, p.F, x, p.v1);
+        aeroel__clu_solve(n, p.LU, rt->piv, p.v1, 0);
+        aeroel__cdot(n, p.v0, x, &ur, &ui);
+        aeroel__cdot(n, p.v0, p.v1, &yr, &yi);
+        if (!(yr * yr + yi * yi > 0.0) || !aeroel__finite(yr) || !aeroel__finite(yi)) return AEROEL_ERR_NOCONV;
+        {   /* delta = u^H x / u^H y */
+            double q = yr * yr + yi * yi, dr = (ur * yr + ui * yi) / q, di = (ui * yr - ur * yi) / q;
+            lr -= dr; li -= di;
+            d = hypot(dr, di);
+        }
+        memcpy(x, p.v1, sizeof(double) * 2 * n);
+        aeroel__cscale(n, x, yr, yi);
+        if (!aeroel__finite(lr) || !aeroel__finite(li)) return AEROEL_ERR_NOCONV;
+        sc = hypot(lr, li);
+        if (sc < w0) sc = w0;
+        /* converged, or at round-off: corrections no longer shrinking */
+        if (d <= rtol * sc || (d <= 1e-8 * sc && d > 0.5 * dprev)) done = 1;
+        dprev = d;
+    }
+    if (!done) return AEROEL_ERR_NOCONV;
+    if (y || info) {
+        /* one more factorization at the converged lambda: x refined by one
+           inverse-iteration step, the left vector, the backward error */
+        double tr, ti, q = 0.0, r = 0.0;
+        aeroel__rat_eval(rt, &p, lr, li, p.T, p.F);
+        memcpy(p.LU, p.T, sizeof(double) * 2 * n2);
+        aeroel__clu(n, p.LU, rt->piv, tiny);
+        if (info) info->factorizations++;
+        aeroel__cmatvec(n, p.F, x, p.v1);
+        aeroel__clu_solve(n, p.LU, rt->piv, p.v1, 0);
+        for (i = 0; i < 2 * n; i++) if (!aeroel__finite(p.v1[i])) return AEROEL_ERR_NOCONV;
+        memcpy(x, p.v1, sizeof(double) * 2 * n);
+        aeroel__cnormalise(n, x);
+        if (y) {
+            memcpy(y, x, sizeof(double) * 2 * n);
+            aeroel__clu_solve(n, p.LU, rt->piv, y, 1);
+            aeroel__cmatvec(n, p.F, x, p.v1);
+            aeroel__cdot(n, y, p.v1, &tr, &ti);       /* y^H F x */
+            if (!(tr * tr + ti * ti > 0.0)) return AEROEL_ERR_NOCONV;
+            /* y <- y / conj(y^H F x) makes y^H F x = 1 */
+            aeroel__cscale(n, y, tr, -ti);
+        }
+        if (info) {
+            aeroel__cmatvec(n, p.T, x, p.v1);
+            for (i = 0; i < 2 * n; i++) { r += p.v1[i] * p.v1[i]; q += x[i] * x[i]; }
+            info->backward_error = sqrt(r) / (aeroel__rat_theta(rt, &p, lr, li) * sqrt(q));
+        }
+    } else {
+        aeroel__cnormalise(n, x);
+    }
+    if (info) info->correction = d;
+    lambda[0] = lr; lambda[1] = li;
     return AEROEL_OK;
 }
 
