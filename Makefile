@@ -3,7 +3,7 @@ CC      ?= cc
 CFLAGS  ?= -std=c99 -O2 -Wall -Wextra -pedantic
 LDLIBS  = -lm
 B       = build
-TESTS   = tests/run.c tests/test_structure.c tests/test_exact.c tests/test_eig.c tests/test_possio.c tests/test_indicial.c tests/test_aero.c tests/test_paper.c tests/test_response.c tests/test_alloc.c
+TESTS   = tests/run.c tests/test_structure.c tests/test_exact.c tests/test_eig.c tests/test_possio.c tests/test_indicial.c tests/test_aero.c tests/test_paper.c tests/test_response.c tests/test_alloc.c tests/test_rational.c
 EXAMPLES = $(B)/structure $(B)/embed $(B)/parallel-serial $(B)/response $(B)/aeroel $(B)/tn2121 $(B)/aeroel-plots
 CLI_DEPS = aeroel.h examples/aeroel_cli.h
 FIGS    = fig3 fig5 fig6 fig13 fig14 fig15 loads
@@ -35,7 +35,7 @@ $(B)/tn2121: examples/tn2121.c $(CLI_DEPS) | $(B)
 $(B)/aeroel-plots: examples/plots.c $(CLI_DEPS) | $(B)
 	$(CC) $(CFLAGS) -I. examples/plots.c -o $@ $(LDLIBS)
 
-$(B)/tests: $(TESTS) tests/test.h tests/theodorsen.h tests/indicial_fit.h aeroel.h | $(B)
+$(B)/tests: $(TESTS) tests/test.h tests/theodorsen.h tests/indicial_fit.h aeroel.h examples/aeroel_cli.h | $(B)
 	$(CC) $(CFLAGS) -I. $(TESTS) -o $@ $(LDLIBS)
 
 # the fuzz targets replaying their regression inputs (and the wing files)

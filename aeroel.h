@@ -683,7 +683,14 @@ typedef struct aeroel_search {
                                    11 eigen-decompositions of the tracking,
                                    e.g. inside an optimiser); the code then
                                    reads PB / PT */
+    int method;                 /* AEROEL_SEARCH_RATIONAL (0, default): the
+                                   crossing refined and the coalescence tracked
+                                   on the rational eigenproblem T (section 6b),
+                                   falling back to the full eigen-decompositions
+                                   where that fails; AEROEL_SEARCH_EIG: the
+                                   full eigen-decompositions only */
 } aeroel_search;
+enum { AEROEL_SEARCH_RATIONAL = 0, AEROEL_SEARCH_EIG = 1 };
 
 typedef struct aeroel_instability {
     int type;                   /* AEROEL_STABLE (none in range), _FLUTTER, _DIVERGENCE */
@@ -722,6 +729,12 @@ typedef struct aeroel_instability {
                                    field represent well; 0: the instability
                                    is of a mode the basis does not resolve,
                                    not a converged result (raise n) */
+    int path;                   /* what found it: bit 0 (1) the crossing was
+                                   refined on T, to Re lambda = 0 within
+                                   |dM| <= min(tol, 1e-8); bit 1 (2) the
+                                   coalescence was tracked on T; 0: the full
+                                   eigen-decompositions did both */
+    int nrational;              /* LU factorizations of T (section 6b) */
 } aeroel_instability;
 
 /* The first instability along the Mach path at fixed density and speed of
@@ -3026,9 +3039,9 @@ AEROEL_DEF int aeroel_state_matrix(aeroel_aeroelastic *ae, const aeroel_flow *fl
  *   RK, RC (n^2 each), pole (2P), HK, HC (2 n^2 P each),
  *   Nr, Ni (n^2 P each): N_g = HK_g + d_g HC_g, the residue of T at d_g, from
  *     (HK + lambda HC) / (lambda - d) = HC + (HK + d HC) / (lambda - d);
- *   T0 (n^2) = RK + sum_g HC_g (both poles of a pair: 2 Re HC_g), so that
- *     T(lambda) = T0 + lambda RC - lambda^2 I + sum_g N_g / (lambda - d_g),
  *     T'(lambda) = RC - 2 lambda I - sum_g N_g / (lambda - d_g)^2;
+ *   T0 (n^2) = RK + sum_g HC_g (both poles of a pair: 2 Re HC_g), T at infinity
+ *     less the polynomial part, kept for reference;
  *   norms (2P + 3): ||HK_g||, ||HC_g||, ||RK||, ||RC||, omega_0;
  *   A (N^2), then Newton scratch: T, F = T', LU (2 n^2 each), 6 vectors (2n). */
 typedef struct aeroel__ratp {
@@ -3203,7 +3216,11 @@ AEROEL_DEF int aeroel_rational_form(aeroel_rational *rt, aeroel_aeroelastic *ae,
     return AEROEL_OK;
 }
 
-/* T and F = T' at lambda (either may be NULL) */
+/* T and F = T' at lambda (either may be NULL). T is summed as written,
+ * (HK_g + lambda HC_g) / (lambda - d_g): the folded form HC_g + N_g /
+ * (lambda - d_g) cancels HC_g where |d_g| >> |lambda| (lag roots, lambda -> 0
+ * at divergence), losing up to |d_g| / |lambda| (measured 3.6e-10 against
+ * 1e-12 on a lag root of the TN-2121 wing 9, |d| / |lambda| = 700). */
 static void aeroel__rat_eval(const aeroel_rational *rt, const aeroel__ratp *p, double lr, double li,
                              double *T, double *F)
 {
@@ -3211,7 +3228,7 @@ static void aeroel__rat_eval(const aeroel_rational *rt, const aeroel__ratp *p, d
     size_t n2 = (size_t)nd * nd, e;
     if (T)
         for (e = 0; e < n2; e++) {
-            T[2 * e] = p->T0[e] + lr * rt->RC[e];
+            T[2 * e] = rt->RK[e] + lr * rt->RC[e];
             T[2 * e + 1] = li * rt->RC[e];
         }
     if (F)
@@ -3223,27 +3240,34 @@ static void aeroel__rat_eval(const aeroel_rational *rt, const aeroel__ratp *p, d
     }
     for (g = 0; g < rt->npole; g++) {
         const double *Nr = p->Nr + n2 * g, *Ni = p->Ni + n2 * g;
+        const double *HK = rt->HK + 2 * n2 * g, *HC = rt->HC + 2 * n2 * g;
         double dr = rt->pole[2 * g], di = rt->pole[2 * g + 1];
         /* c1 = 1 / (lambda - d), c2 = 1 / (lambda - conj d) */
         double ar = lr - dr, ai = li - di, q = ar * ar + ai * ai;
         double c1r = ar / q, c1i = -ai / q;
-        if (di == 0.0) {               /* real residue */
+        if (di == 0.0) {               /* real matrices */
             double s1r = c1r * c1r - c1i * c1i, s1i = 2.0 * c1r * c1i;
+            double l1r = lr * c1r - li * c1i, l1i = lr * c1i + li * c1r;     /* lambda c1 */
             for (e = 0; e < n2; e++) {
-                if (T) { T[2 * e] += c1r * Nr[e]; T[2 * e + 1] += c1i * Nr[e]; }
+                if (T) {
+                    T[2 * e] += c1r * HK[2 * e] + l1r * HC[2 * e];
+                    T[2 * e + 1] += c1i * HK[2 * e] + l1i * HC[2 * e];
+                }
                 if (F) { F[2 * e] -= s1r * Nr[e]; F[2 * e + 1] -= s1i * Nr[e]; }
             }
         } else {
-            /* c1 N + c2 conj N = (c1 + c2) Nr + i (c1 - c2) Ni */
+            /* c1 H + c2 conj H = (c1 + c2) Re H + i (c1 - c2) Im H = al Re H + be Im H */
             double br = lr - dr, bi = li + di, q2 = br * br + bi * bi, c2r = br / q2, c2i = -bi / q2;
             double s1r = c1r * c1r - c1i * c1i, s1i = 2.0 * c1r * c1i;
             double s2r = c2r * c2r - c2i * c2i, s2i = 2.0 * c2r * c2i;
             double alr = c1r + c2r, ali = c1i + c2i, ber = -(c1i - c2i), bei = c1r - c2r;
+            double lar = lr * alr - li * ali, lai = lr * ali + li * alr;       /* lambda al */
+            double lbr = lr * ber - li * bei, lbi = lr * bei + li * ber;       /* lambda be */
             double gar = s1r + s2r, gai = s1i + s2i, der = -(s1i - s2i), dei = s1r - s2r;
             for (e = 0; e < n2; e++) {
                 if (T) {
-                    T[2 * e] += alr * Nr[e] + ber * Ni[e];
-                    T[2 * e + 1] += ali * Nr[e] + bei * Ni[e];
+                    T[2 * e] += alr * HK[2 * e] + ber * HK[2 * e + 1] + lar * HC[2 * e] + lbr * HC[2 * e + 1];
+                    T[2 * e + 1] += ali * HK[2 * e] + bei * HK[2 * e + 1] + lai * HC[2 * e] + lbi * HC[2 * e + 1];
                 }
                 if (F) {
                     F[2 * e] -= gar * Nr[e] + der * Ni[e];
@@ -3270,11 +3294,14 @@ AEROEL_DEF int aeroel_rational_eval(const aeroel_rational *rt, const double lamb
 }
 
 /* LU with partial pivoting of a complex n x n matrix (interleaved); a zero
- * pivot is replaced by tiny (an exact eigenvalue: the solves then return the
- * null vector, scaled up) */
-static void aeroel__clu(int n, double *a, int *piv, double tiny)
+ * pivot (an exact eigenvalue) is replaced by eps max |a_ij|, so that the
+ * solves return the null vector, scaled up but finite */
+static void aeroel__clu(int n, double *a, int *piv)
 {
     int i, j, k;
+    double tiny = 0.0;
+    for (i = 0; i < 2 * n * n; i++) if (fabs(a[i]) > tiny) tiny = fabs(a[i]);
+    tiny = tiny > 0.0 ? 2.220446049250313e-16 * tiny : 1.0;
     for (k = 0; k < n; k++) {
         double best = -1.0, pr, pi, q, ir, ii;
         int pk = k;
@@ -3441,7 +3468,7 @@ AEROEL_DEF int aeroel_rational_newton(aeroel_rational *rt, double lambda[2], dou
                                       double *y, aeroel_rational_info *info)
 {
     aeroel__ratp p;
-    double lr, li, dprev = INFINITY, d = INFINITY, tiny, w0;
+    double lr, li, dprev = INFINITY, d = INFINITY, w0;
     int n, i, it, auto_start = 1, done = 0;
     size_t n2;
     if (!rt || !lambda || !x || !rt->mem) return AEROEL_ERR_NULL;
@@ -3454,7 +3481,6 @@ AEROEL_DEF int aeroel_rational_newton(aeroel_rational *rt, double lambda[2], dou
     n = rt->ndof;
     n2 = (size_t)n * n;
     w0 = p.nrm[2 * rt->maxpole + 2];
-    tiny = 1e-300;
     lr = lambda[0]; li = lambda[1];
     for (i = 0; i < 2 * n; i++) {
         if (!aeroel__finite(x[i])) return AEROEL_ERR_NONFINITE;
@@ -3465,7 +3491,7 @@ AEROEL_DEF int aeroel_rational_newton(aeroel_rational *rt, double lambda[2], dou
     for (it = 0; it < AEROEL__NEWTON_MAX && !done; it++) {
         double ur, ui, yr, yi, sc;
         aeroel__rat_eval(rt, &p, lr, li, p.LU, p.F);
-        aeroel__clu(n, p.LU, rt->piv, tiny);
+        aeroel__clu(n, p.LU, rt->piv);
         if (info) info->factorizations++;
         if (auto_start) {              /* x = T^-1 e, e = (1, ..., 1) */
             for (i = 0; i < n; i++) { x[2 * i] = 1.0; x[2 * i + 1] = 0.0; }
@@ -3479,6 +3505,28 @@ AEROEL_DEF int aeroel_rational_newton(aeroel_rational *rt, double lambda[2], dou
         aeroel__cmatvec(n, p.F, x, p.v1);
         aeroel__clu_solve(n, p.LU, rt->piv, p.v1, 0);
         aeroel__cdot(n, p.v0, x, &ur, &ui);
+        if (rt->npole > 0) {
+            /* Newton on (lambda - d) T, d the pole nearest lambda: the same
+               eigenvalues, no overshoot across a nearby pole (the step of
+               (lambda - a) / (lambda - d) from the far side of a jumps past
+               d); y <- y + x / (lambda - d) */
+            double bd = INFINITY, br = 0.0, bi = 0.0, qd;
+            int g;
+            for (g = 0; g < rt->npole; g++) {
+                double dr = rt->pole[2 * g], di = rt->pole[2 * g + 1];
+                double d1 = hypot(lr - dr, li - di), d2 = hypot(lr - dr, li + di);
+                if (d1 < bd) { bd = d1; br = lr - dr; bi = li - di; }
+                if (d2 < bd) { bd = d2; br = lr - dr; bi = li + di; }
+            }
+            qd = br * br + bi * bi;
+            if (qd > 0.0) {
+                double rr = br / qd, ri = -bi / qd;
+                for (i = 0; i < n; i++) {
+                    p.v1[2 * i] += rr * x[2 * i] - ri * x[2 * i + 1];
+                    p.v1[2 * i + 1] += rr * x[2 * i + 1] + ri * x[2 * i];
+                }
+            }
+        }
         aeroel__cdot(n, p.v0, p.v1, &yr, &yi);
         if (!(yr * yr + yi * yi > 0.0) || !aeroel__finite(yr) || !aeroel__finite(yi)) return AEROEL_ERR_NOCONV;
         {   /* delta = u^H x / u^H y */
@@ -3502,7 +3550,7 @@ AEROEL_DEF int aeroel_rational_newton(aeroel_rational *rt, double lambda[2], dou
         double tr, ti, q = 0.0, r = 0.0;
         aeroel__rat_eval(rt, &p, lr, li, p.T, p.F);
         memcpy(p.LU, p.T, sizeof(double) * 2 * n2);
-        aeroel__clu(n, p.LU, rt->piv, tiny);
+        aeroel__clu(n, p.LU, rt->piv);
         if (info) info->factorizations++;
         aeroel__cmatvec(n, p.F, x, p.v1);
         aeroel__clu_solve(n, p.LU, rt->piv, p.v1, 0);
@@ -4973,6 +5021,10 @@ static int aeroel__coalescence(aeroel_aeroelastic *ae, double density, double so
     return s_;
 }
 
+static int aeroel__boundary_rational(aeroel_aeroelastic *ae, aeroel_flow f, const aeroel_search *sr,
+                                     double ml, double mu, const double *lr, const double *li,
+                                     const double *wr, const double *wi, double tol, aeroel_instability *res);
+
 /* The boundary search: a coarse sweep brackets the first Mach number at
  * which an eigenvalue has a positive real part; the crossing is then refined
  * on the real part of that eigenvalue, followed from step to step by
@@ -5000,6 +5052,8 @@ AEROEL_DEF int aeroel_stability(aeroel_aeroelastic *ae, double density, double s
         if (o->tol != 0.0) sr.tol = o->tol;
         sr.skip_coalescence = o->skip_coalescence;
     }
+    sr.method = o ? o->method : AEROEL_SEARCH_RATIONAL;
+    if (sr.method != AEROEL_SEARCH_RATIONAL && sr.method != AEROEL_SEARCH_EIG) return AEROEL_ERR_VALUE;
     if (!aeroel__finite(sr.mach_from) || !aeroel__finite(sr.mach_to) || !aeroel__finite(sr.step) ||
         !aeroel__finite(sr.tol))
         return AEROEL_ERR_NONFINITE;
@@ -5035,6 +5089,18 @@ AEROEL_DEF int aeroel_stability(aeroel_aeroelastic *ae, double density, double s
     if (!found) { res->type = AEROEL_STABLE; goto done; }     /* none in range: a result */
     i = aeroel__argmax_re(ns, wr, wi);
     ur = wr[i]; ui = wi[i]; gu = ur;
+    if (sr.method == AEROEL_SEARCH_RATIONAL) {
+        /* the crossing and the coalescence on T; the full path where it declines */
+        int nsol = res->nsolves, nrat;
+        s_ = aeroel__boundary_rational(ae, f, &sr, ml, mu, lr, li, wr, wi, tol, res);
+        if (s_ == AEROEL_OK || s_ < 0) goto done;
+        nrat = res->nrational;
+        memset(res, 0, sizeof *res);
+        aeroel__set_code(res->code, "-");
+        res->nsolves = nsol;
+        res->nrational = nrat;
+        s_ = AEROEL_OK;
+    }
     if (k > 0) {
         i = aeroel__nearest(ns, lr, li, ur, ui);
         vr = lr[i]; vi = li[i]; gl = vr;
@@ -5429,6 +5495,362 @@ AEROEL_DEF int aeroel_vg_static(aeroel_aeroelastic *ae, double density, double s
     }
 done:
     AEROEL_FREE(A);
+    return s_;
+}
+
+/* -------------------------------------------------------------------------- */
+/*  the search on the rational eigenproblem (section 6b)                       */
+/* -------------------------------------------------------------------------- */
+/* |a^H M b|^2 / (a^H M a  b^H M b), complex interleaved a, b; Mb = M b given */
+static double aeroel__cmac(int n, const double *M, const double *a, const double *b, const double *Mb)
+{
+    double re = 0.0, im = 0.0, aa = 0.0, bb = 0.0;
+    int i, j;
+    for (i = 0; i < n; i++) {
+        double mar = 0.0, mai = 0.0;
+        for (j = 0; j < n; j++) {
+            mar += M[(size_t)i * n + j] * a[2 * j];
+            mai += M[(size_t)i * n + j] * a[2 * j + 1];
+        }
+        aa += a[2 * i] * mar + a[2 * i + 1] * mai;
+        bb += b[2 * i] * Mb[2 * i] + b[2 * i + 1] * Mb[2 * i + 1];
+        re += a[2 * i] * Mb[2 * i] + a[2 * i + 1] * Mb[2 * i + 1];
+        im += a[2 * i] * Mb[2 * i + 1] - a[2 * i + 1] * Mb[2 * i];
+    }
+    return aa > 0.0 && bb > 0.0 ? (re * re + im * im) / (aa * bb) : 0.0;
+}
+
+static void aeroel__rmatvec2(int n, const double *M, const double *x, double *y)
+{
+    int i, j;
+    for (i = 0; i < n; i++) {
+        double sr = 0.0, si = 0.0;
+        for (j = 0; j < n; j++) { sr += M[(size_t)i * n + j] * x[2 * j]; si += M[(size_t)i * n + j] * x[2 * j + 1]; }
+        y[2 * i] = sr; y[2 * i + 1] = si;
+    }
+}
+
+/* The coalescence classification of aeroel__coalescence by continuation on T,
+ * along the same path (AEROEL__VG_START, a lead-in in steps of at most
+ * AEROEL__VG_LEAD to m0, then AEROEL__COAL_PATH points to m1). At the start,
+ * natural mode k is refined from i omega_k and its shape, and kept if it
+ * lands within 30 % of i omega_k with a mass-weighted MAC >= 0.5. At each
+ * later point every branch is refined from the secant prediction of its
+ * eigenvalue and its last vector; then the branches are assigned to the new
+ * roots by the score of aeroel__vg_step (MAC less a quarter of the step in
+ * lambda relative to the branch's scale), greedily. A step is accepted when
+ * that assignment is every branch's own root, no two roots coincide (1e-6)
+ * and each MAC is >= 0.5; otherwise it is halved, down to 1/16, where the
+ * MAC bound is dropped. Returns 1 to decline (the caller then uses
+ * aeroel__coalescence). */
+#define AEROEL__COAL_HALVINGS 4
+typedef struct aeroel__ctrack {
+    aeroel_aeroelastic *ae;
+    aeroel_rational *rt;
+    aeroel_flow f;
+    aeroel_modes md;
+    int nm, nd, nfac;
+    double m, mprev;                /* current and previous Mach numbers */
+    double *lam, *lamp, *x, *nl, *nx, *Mx, sc[36];
+} aeroel__ctrack;
+
+static int aeroel__ctrack_step(aeroel__ctrack *c, double mb, int depth)
+{
+    int nm = c->nm, nd = c->nd, k, j, s_, ok = 1;
+    double t = c->mprev < c->m ? (mb - c->m) / (c->m - c->mprev) : 0.0;
+    c->f.mach = mb;
+    if ((s_ = aeroel_rational_form(c->rt, c->ae, &c->f)) != AEROEL_OK) return s_;
+    for (k = 0; k < nm && ok; k++) {
+        double *l = c->nl + 2 * k;
+        aeroel_rational_info inf;
+        l[0] = c->lam[2 * k] + t * (c->lam[2 * k] - c->lamp[2 * k]);
+        l[1] = c->lam[2 * k + 1] + t * (c->lam[2 * k + 1] - c->lamp[2 * k + 1]);
+        memcpy(c->nx + (size_t)2 * nd * k, c->x + (size_t)2 * nd * k, sizeof(double) * 2 * nd);
+        s_ = aeroel_rational_newton(c->rt, l, 1e-10, c->nx + (size_t)2 * nd * k, NULL, &inf);
+        c->nfac += inf.factorizations;
+        if (s_ == AEROEL_ERR_NOCONV) ok = 0;
+        else if (s_ != AEROEL_OK) return s_;
+        else aeroel__rmatvec2(nd, c->ae->st->M, c->nx + (size_t)2 * nd * k, c->Mx + (size_t)2 * nd * k);
+    }
+    for (k = 0; k < nm && ok; k++) {      /* a root below the real axis: its conjugate */
+        double *l = c->nl + 2 * k, *x = c->nx + (size_t)2 * nd * k;
+        if (l[1] < 0.0) {
+            l[1] = -l[1];
+            for (j = 0; j < nd; j++) { x[2 * j + 1] = -x[2 * j + 1]; c->Mx[(size_t)2 * nd * k + 2 * j + 1] *= -1.0; }
+        }
+        for (j = 0; j < k && ok; j++)     /* two branches on one root */
+            if (hypot(l[0] - c->nl[2 * j], l[1] - c->nl[2 * j + 1]) <= 1e-6 * hypot(l[0], l[1])) ok = 0;
+    }
+    for (k = 0; k < nm && ok; k++) {      /* the scores of aeroel__vg_step */
+        double lr = c->lam[2 * k], li = c->lam[2 * k + 1], scale = hypot(lr, li) + c->md.omega[k];
+        for (j = 0; j < nm; j++) {
+            double *l = c->nl + 2 * j;
+            double q = aeroel__cmac(nd, c->ae->st->M, c->x + (size_t)2 * nd * k, c->nx + (size_t)2 * nd * j,
+                                    c->Mx + (size_t)2 * nd * j);
+            c->sc[k * nm + j] = q - 0.25 * hypot(l[0] - lr, l[1] - li) / scale;
+            if (j == k && depth < AEROEL__COAL_HALVINGS && q < 0.5) ok = 0;
+        }
+    }
+    if (ok) {                             /* greedy assignment: the identity? */
+        int asg[6], used[6], n;
+        for (k = 0; k < nm; k++) asg[k] = used[k] = -1;
+        for (n = 0; n < nm; n++) {
+            double best = -INFINITY;
+            int bk = -1, bj = -1;
+            for (k = 0; k < nm; k++)
+                for (j = 0; j < nm; j++)
+                    if (asg[k] < 0 && used[j] < 0 && c->sc[k * nm + j] > best) {
+                        best = c->sc[k * nm + j]; bk = k; bj = j;
+                    }
+            if (bk < 0) break;
+            asg[bk] = bj; used[bj] = bk;
+        }
+        for (k = 0; k < nm; k++) if (asg[k] != k) ok = 0;
+    }
+    if (!ok) {
+        double m0 = c->m;
+        if (depth >= AEROEL__COAL_HALVINGS) return 1;
+        if ((s_ = aeroel__ctrack_step(c, 0.5 * (m0 + mb), depth + 1)) != AEROEL_OK) return s_;
+        return aeroel__ctrack_step(c, mb, depth + 1);
+    }
+    memcpy(c->lamp, c->lam, sizeof(double) * 2 * nm);
+    memcpy(c->lam, c->nl, sizeof(double) * 2 * nm);
+    memcpy(c->x, c->nx, sizeof(double) * 2 * (size_t)nd * nm);
+    c->mprev = c->m;
+    c->m = mb;
+    return AEROEL_OK;
+}
+
+static int aeroel__coal_rational(aeroel_aeroelastic *ae, aeroel_rational *rt, aeroel_flow f, double m0,
+                                 double m1, double gk, double wk, aeroel_instability *res)
+{
+    aeroel__ctrack c;
+    double *mem, st_om[6], en_sg[6], en_om[6], best = INFINITY, dbest = INFINITY, mcur;
+    int nd = ae->ndof, nm = nd < 6 ? nd : 6, k, u, s_ = AEROEL_OK, ic = -1, i;
+    res->coalescence = 0;
+    res->gap_start = res->gap_onset = INFINITY;
+    if (!(m1 > m0)) return AEROEL_OK;
+    if ((s_ = aeroel_modes_compute(ae->st, &c.md)) != AEROEL_OK) return s_;
+    mem = (double *)AEROEL_MALLOC(sizeof(double) * (6 * (size_t)nm + 8 * (size_t)nd * nm));
+    if (!mem) { aeroel_modes_free(&c.md); return AEROEL_ERR_NOMEM; }
+    c.ae = ae; c.rt = rt; c.f = f; c.nm = nm; c.nd = nd; c.nfac = 0;
+    c.lam = mem; c.lamp = c.lam + 2 * nm; c.nl = c.lamp + 2 * nm;
+    c.x = c.nl + 2 * nm; c.nx = c.x + (size_t)2 * nd * nm; c.Mx = c.nx + (size_t)2 * nd * nm;
+    /* the start near zero airspeed */
+    mcur = m0 > AEROEL__VG_START ? AEROEL__VG_START : m0;
+    c.f.mach = mcur;
+    if ((s_ = aeroel_rational_form(rt, ae, &c.f)) != AEROEL_OK) goto done;
+    for (k = 0; k < nm && s_ == AEROEL_OK; k++) {
+        double *l = c.lam + 2 * k, *x = c.x + (size_t)2 * nd * k, wk0 = c.md.omega[k];
+        aeroel_rational_info inf;
+        l[0] = 0.0; l[1] = wk0;
+        for (i = 0; i < nd; i++) { x[2 * i] = c.md.shapes[(size_t)i * nd + k]; x[2 * i + 1] = 0.0; }
+        memcpy(c.nx, x, sizeof(double) * 2 * nd);
+        s_ = aeroel_rational_newton(rt, l, 1e-10, x, NULL, &inf);
+        c.nfac += inf.factorizations;
+        if (s_ == AEROEL_ERR_NOCONV) { s_ = 1; break; }
+        if (s_ != AEROEL_OK) break;
+        aeroel__rmatvec2(nd, ae->st->M, x, c.Mx);
+        if (!(hypot(l[0], l[1] - wk0) <= 0.3 * wk0) || !(l[1] > 0.0) ||
+            aeroel__cmac(nd, ae->st->M, c.nx, x, c.Mx) < 0.5)
+            s_ = 1;
+        for (i = 0; i < k && s_ == AEROEL_OK; i++)
+            if (hypot(l[0] - c.lam[2 * i], l[1] - c.lam[2 * i + 1]) <= 1e-6 * hypot(l[0], l[1])) s_ = 1;
+    }
+    if (s_ != AEROEL_OK) goto done;
+    memcpy(c.lamp, c.lam, sizeof(double) * 2 * nm);
+    c.m = c.mprev = mcur;
+    for (u = 0; u < AEROEL__COAL_PATH && s_ == AEROEL_OK; u++) {
+        double mu = m0 + (m1 - m0) * u / (AEROEL__COAL_PATH - 1.0);
+        double h = u == 0 ? AEROEL__VG_LEAD : 1.0, gap = fabs(mu - mcur);
+        int nsub = gap > h ? (int)ceil(gap / h) : 1, sub;
+        if (gap > 0.0)
+            for (sub = 1; sub <= nsub && s_ == AEROEL_OK; sub++)
+                s_ = aeroel__ctrack_step(&c, sub == nsub ? mu : mcur + (mu - mcur) * sub / nsub, 0);
+        if (s_ != AEROEL_OK) break;
+        for (k = 0; k < nm; k++) {
+            if (u == 0) st_om[k] = c.lam[2 * k + 1];
+            en_sg[k] = c.lam[2 * k]; en_om[k] = c.lam[2 * k + 1];
+        }
+        mcur = mu;
+    }
+    if (s_ != AEROEL_OK) goto done;
+    for (k = 0; k < nm; k++) {               /* the unstable branch */
+        double d = hypot(en_sg[k] - gk, en_om[k] - wk);
+        if (d < best) { best = d; ic = k; }
+    }
+    for (k = 0; ic >= 0 && k < nm; k++) {    /* its neighbour */
+        double d = fabs(en_om[k] - en_om[ic]);
+        if (k == ic || !(en_om[k] > 0.0) || !(d < dbest)) continue;
+        dbest = d;
+        res->gap_onset = d;
+        res->gap_start = fabs(st_om[k] - st_om[ic]);
+    }
+    res->coalescence = res->gap_onset < 0.5 * res->gap_start;
+done:
+    res->nrational += c.nfac;
+    AEROEL_FREE(mem);
+    aeroel_modes_free(&c.md);
+    return s_;
+}
+
+/* The boundary on T after the coarse sweep has bracketed it (ml stable, mu
+ * unstable; ml == mu: unstable at the start). It declines (returns 1; the
+ * full search follows) unless exactly one eigenvalue (or pair) is unstable
+ * at mu. The critical eigenvalue is refined on T at both ends (from the
+ * eigenvalues of the sweep, so it stays on A's), then the crossing of its
+ * real part is found by the Illinois variant of false position on the
+ * bracket, each point refined by Newton from the interpolated eigenvalue,
+ * until the bracket is below min(tol, 1e-8); a point whose root is not the
+ * tracked one (of the other kind, real or complex; a mass-weighted MAC below
+ * 0.5 with the nearer end's vector; or farther from the prediction than the
+ * ends' distance + 1e-3 of its size) declines. The Mach number is the
+ * zero of the line through the ends' real parts: Re lambda = 0 to
+ * O(bracket^2). One eigenvalue solve of A at the final stable end confirms
+ * that the tracked root is A's there (within 1e-6) and that no other is
+ * unstable (else it declines: a root of a close pair can pass for the
+ * other). The vector for shares, branch and code is T's at mu. */
+static int aeroel__boundary_rational(aeroel_aeroelastic *ae, aeroel_flow f, const aeroel_search *sr,
+                                     double ml, double mu, const double *lr, const double *li,
+                                     const double *wr, const double *wi, double tol, aeroel_instability *res)
+{
+    aeroel_rational rt;
+    aeroel_rational_info inf;
+    double *w, *xl, *xu, *xt, *Mx, lu[2], ll[2], lt[2], gl, gu, glt, gut, wtol, wprev, V[6 * AEROEL_MAX_FUNCS];
+    int nd = ae->ndof, ns = ae->nstate, ic, nun = 0, i, s_, it, side = 0, cplx;
+    ic = aeroel__argmax_re(ns, wr, wi);
+    for (i = 0; i < ns; i++) if (wr[i] > tol) nun++;
+    if (nun != (wi[ic] != 0.0 ? 2 : 1)) return 1;
+    cplx = wi[ic] != 0.0;
+    if ((s_ = aeroel_rational_init(&rt, ae)) != AEROEL_OK) return s_;
+    w = (double *)AEROEL_MALLOC(sizeof(double) * (8 * (size_t)nd + 2 * (size_t)ns));
+    if (!w) { aeroel_rational_free(&rt); return AEROEL_ERR_NOMEM; }
+    xl = w; xu = xl + 2 * nd; xt = xu + 2 * nd; Mx = xt + 2 * nd;
+#define AEROEL__RAT_NEWTON(m_, lam, x)                                                         \
+    do {                                                                                       \
+        f.mach = (m_);                                                                         \
+        if ((s_ = aeroel_rational_form(&rt, ae, &f)) != AEROEL_OK) goto done;                  \
+        s_ = aeroel_rational_newton(&rt, lam, 1e-12, x, NULL, &inf);                           \
+        res->nrational += inf.factorizations;                                                  \
+        if (s_ == AEROEL_ERR_NOCONV) { s_ = 1; goto done; }                                    \
+        if (s_ != AEROEL_OK) goto done;                                                        \
+    } while (0)
+    memset(w, 0, sizeof(double) * 6 * (size_t)nd);
+    lu[0] = wr[ic]; lu[1] = wi[ic];
+    AEROEL__RAT_NEWTON(mu, lu, xu);
+    s_ = 1;
+    if (!(hypot(lu[0] - wr[ic], lu[1] - wi[ic]) <= 1e-6 * hypot(wr[ic], wi[ic]) + 1e-300) ||
+        (lu[1] != 0.0) != cplx || !(lu[0] > 0.0))
+        goto done;
+    gu = gut = lu[0];
+    if (ml < mu) {
+        i = aeroel__nearest(ns, lr, li, wr[ic], wi[ic]);
+        ll[0] = lr[i]; ll[1] = li[i];
+        AEROEL__RAT_NEWTON(ml, ll, xl);
+        s_ = 1;
+        aeroel__rmatvec2(nd, ae->st->M, xu, Mx);
+        if (!(hypot(ll[0] - lr[i], ll[1] - li[i]) <= 1e-6 * hypot(lr[i], li[i]) + 1e-300) ||
+            (ll[1] != 0.0) != cplx || !(ll[0] <= 0.0) || aeroel__cmac(nd, ae->st->M, xl, xu, Mx) < 0.5)
+            goto done;
+        gl = glt = ll[0];
+        wtol = sr->tol < 1e-8 ? sr->tol : 1e-8;
+        wprev = 2.0 * (mu - ml);
+        for (it = 0; it < 200 && mu - ml > wtol; it++) {
+            double mt = mu - gu * (mu - ml) / (gu - gl), t, pr, pi_;
+            const double *xn;
+            if (!(mt > ml && mt < mu) || (it % 2 == 0 && mu - ml > 0.5 * wprev)) mt = 0.5 * (ml + mu);
+            if (it % 2 == 0) wprev = mu - ml;
+            /* a root estimate within 0.4 wtol of an end: step past it, closing the bracket */
+            if (mt < ml + 0.4 * wtol) mt = ml + 0.4 * wtol;
+            if (mt > mu - 0.4 * wtol) mt = mu - 0.4 * wtol;
+            t = (mt - ml) / (mu - ml);
+            pr = ll[0] + t * (lu[0] - ll[0]); pi_ = ll[1] + t * (lu[1] - ll[1]);
+            xn = t < 0.5 ? xl : xu;
+            memcpy(xt, xn, sizeof(double) * 2 * nd);
+            lt[0] = pr; lt[1] = pi_;
+            AEROEL__RAT_NEWTON(mt, lt, xt);
+            s_ = 1;
+            aeroel__rmatvec2(nd, ae->st->M, xt, Mx);
+            if ((lt[1] != 0.0) != cplx || aeroel__cmac(nd, ae->st->M, xn, xt, Mx) < 0.5 ||
+                !(hypot(lt[0] - pr, lt[1] - pi_) <= hypot(lu[0] - ll[0], lu[1] - ll[1]) +
+                                                        1e-3 * hypot(pr, pi_)))
+                goto done;
+            s_ = AEROEL_OK;
+            if (lt[0] > 0.0) {
+                mu = mt; lu[0] = lt[0]; lu[1] = lt[1]; gu = gut = lt[0];
+                memcpy(xu, xt, sizeof(double) * 2 * nd);
+                if (side == 1) gl *= 0.5;
+                side = 1;
+            } else {
+                ml = mt; ll[0] = lt[0]; ll[1] = lt[1]; gl = glt = lt[0];
+                memcpy(xl, xt, sizeof(double) * 2 * nd);
+                if (side == -1) gu *= 0.5;
+                side = -1;
+            }
+        }
+        s_ = 1;
+        if (mu - ml > wtol) goto done;
+        {   /* the whole spectrum at the stable end: nothing else unstable
+               there (a root of a close pair taken for the other declines) */
+            aeroel__ratp rp;
+            double g, tl, *er = w + 8 * (size_t)nd, *ei = er + ns, d = INFINITY;
+            int k, kc = -1;
+            aeroel__rat_ptrs(&rt, &rp);
+            f.mach = ml;
+            if ((s_ = aeroel__growth(ae, &f, rp.A, er, ei, &g, &tl)) != AEROEL_OK) goto done;
+            res->nsolves++;
+            s_ = 1;
+            for (k = 0; k < ns; k++)          /* A's copy of the tracked root */
+                if (hypot(er[k] - ll[0], fabs(ei[k]) - ll[1]) < d) { d = hypot(er[k] - ll[0], fabs(ei[k]) - ll[1]); kc = k; }
+            if (!(d <= 1e-6 * hypot(ll[0], ll[1]))) goto done;
+            for (k = 0; k < ns; k++)
+                if (er[k] > tl && !(er[k] == er[kc] && fabs(ei[k]) == fabs(ei[kc]))) goto done;
+        }
+        res->mach = ml + (mu - ml) * (0.0 - glt) / (gut - glt);
+        if (!(res->mach >= ml && res->mach <= mu)) res->mach = mu;
+    } else {
+        res->mach = mu;
+    }
+    s_ = AEROEL_OK;
+    res->path |= 1;
+    res->speed = res->mach * f.speed_of_sound;
+    res->frequency = fabs(lu[1]);
+    res->at_start = !(ml < mu);
+    res->eig_re = lu[0];
+    res->eig_im = fabs(lu[1]);
+    for (i = 0; i < nd; i++) { V[2 * i] = xu[2 * i]; V[2 * i + 1] = xu[2 * i + 1]; }
+    aeroel__vec_shares(ae->st, V, 2, 0, cplx, res->share);
+    if ((s_ = aeroel__branch(ae->st, V, 2, 0, cplx, res)) != AEROEL_OK) goto done;
+    if (!cplx) {
+        double q[3 * AEROEL_MAX_FUNCS], fld[7], et = 0.0, eb = 0.0;
+        double tl = tan(ae->wing.sweep_deg * AEROEL__PI / 180.0);
+        res->type = AEROEL_DIVERGENCE;
+        for (i = 0; i < nd; i++) q[i] = xu[2 * i];
+        for (i = 0; i <= 32; i++) {
+            aeroel_structure_fields(ae->st, q, ae->st->length * i / 32.0, fld);
+            et += fld[3] * fld[3];
+            eb += tl * tl * fld[1] * fld[1];
+        }
+        aeroel__set_code(res->code, et >= eb ? "DT" : "DB");
+    } else {
+        res->type = AEROEL_FLUTTER;
+        if (!sr->skip_coalescence) {
+            s_ = aeroel__coal_rational(ae, &rt, f, sr->mach_from, mu, lu[0], fabs(lu[1]), res);
+            if (s_ == AEROEL_OK) res->path |= 2;
+            else if (s_ == 1)
+                s_ = aeroel__coalescence(ae, f.density, f.speed_of_sound, sr->mach_from, mu, lu[0],
+                                         fabs(lu[1]), res);
+            if (s_ != AEROEL_OK) goto done;
+        }
+        if (res->share[1] >= res->share[0] + res->share[2])
+            aeroel__set_code(res->code, res->coalescence ? "TD" : "PT");
+        else
+            aeroel__set_code(res->code, res->coalescence ? "BD" : "PB");
+    }
+#undef AEROEL__RAT_NEWTON
+done:
+    AEROEL_FREE(w);
+    aeroel_rational_free(&rt);
     return s_;
 }
 

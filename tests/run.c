@@ -14,6 +14,7 @@ void test_indicial(void);
 void test_paper(void);
 void test_response(void);
 void test_alloc(void);
+void test_rational(void);
 
 int main(void)
 {
@@ -26,6 +27,7 @@ int main(void)
     test_paper();
     test_response();
     test_alloc();
+    test_rational();
     printf("%d passed, %d failed\n", test_passed, test_failed);
     return test_failed ? 1 : 0;
 }

@@ -1,0 +1,513 @@
+/* tests/test_rational.c - the structural-size rational eigenproblem (issue
+ * 12): T(lambda) against the Schur complement of A formed here from A's
+ * blocks, dT/dlambda against differences, every eigenvalue of A on T on every
+ * example wing, the left vector and d lambda / dM, and the boundary search on
+ * T against the full eigen-decompositions. */
+#include <stdlib.h>
+#include <string.h>
+#include "test.h"
+#include "../examples/aeroel_cli.h"
+
+static const char *const wing_files[] = {
+    "goland", "table1_beam", "table5", "table5_m20_a030", "table5_m20_a035", "table5_m20_a040",
+    "table5_m20_sweep_m20", "table5_m30_a030", "table5_m30_a035", "table5_m30_a040", "table5_m30_sweep_m20",
+    "table5_m30_sweep_m40", "table5_m30_sweep_p20", "table5_m70_a030", "table5_m70_a035", "table5_m70_a040",
+    "table5_m70_a045", "table5_m70_a050", "tn2121_01", "tn2121_02", "tn2121_03", "tn2121_04", "tn2121_05",
+    "tn2121_06", "tn2121_07", "tn2121_08", "tn2121_09", "tn2121_10", "tn2121_11", "tn2121_12", "tn2121_13"};
+#define NWINGS ((int)(sizeof wing_files / sizeof wing_files[0]))
+
+typedef struct rwing {
+    cli_model m;
+    aeroel_aeroelastic ae;
+} rwing;
+
+/* an example wing, its model overridden by aero (-1: the file's), n functions (0: the file's) */
+static int rwing_open(rwing *w, const char *name, int aero)
+{
+    cli_wing cw;
+    char path[256];
+    int s;
+    memset(w, 0, sizeof *w);
+    snprintf(path, sizeof path, "examples/wings/%s.ini", name);
+    if (cli_load(&cw, path, aero) || cli_build(&cw, aero, &w->m)) return AEROEL_ERR_VALUE;
+    if ((s = aeroel_aeroelastic_init(&w->ae, &w->m.st, &w->m.wing)) != AEROEL_OK) cli_model_free(&w->m);
+    return s;
+}
+
+static void rwing_close(rwing *w)
+{
+    aeroel_aeroelastic_free(&w->ae);
+    cli_model_free(&w->m);
+}
+
+/* complex helpers of the test (interleaved re, im), independent of aeroel.h */
+static void cmul(double ar, double ai, double br, double bi, double *r, double *i)
+{
+    *r = ar * br - ai * bi;
+    *i = ar * bi + ai * br;
+}
+
+/* dense complex LU solve of a (n x n, destroyed) X = B (n x m), partial pivoting */
+static int csolve(int n, double *a, int m, double *b)
+{
+    int i, j, k;
+    for (k = 0; k < n; k++) {
+        int p = k;
+        double best = -1.0, pr, pi, q;
+        for (i = k; i < n; i++) {
+            double v = hypot(a[2 * (i * n + k)], a[2 * (i * n + k) + 1]);
+            if (v > best) { best = v; p = i; }
+        }
+        if (!(best > 0.0)) return 1;
+        for (j = 0; j < 2 * n; j++) { double t = a[2 * k * n + j]; a[2 * k * n + j] = a[2 * p * n + j]; a[2 * p * n + j] = t; }
+        for (j = 0; j < 2 * m; j++) { double t = b[2 * k * m + j]; b[2 * k * m + j] = b[2 * p * m + j]; b[2 * p * m + j] = t; }
+        pr = a[2 * (k * n + k)]; pi = a[2 * (k * n + k) + 1]; q = pr * pr + pi * pi;
+        for (i = k + 1; i < n; i++) {
+            double lr, li;
+            cmul(a[2 * (i * n + k)], a[2 * (i * n + k) + 1], pr / q, -pi / q, &lr, &li);
+            for (j = k + 1; j < n; j++) {
+                double tr, ti;
+                cmul(lr, li, a[2 * (k * n + j)], a[2 * (k * n + j) + 1], &tr, &ti);
+                a[2 * (i * n + j)] -= tr; a[2 * (i * n + j) + 1] -= ti;
+            }
+            for (j = 0; j < m; j++) {
+                double tr, ti;
+                cmul(lr, li, b[2 * (k * m + j)], b[2 * (k * m + j) + 1], &tr, &ti);
+                b[2 * (i * m + j)] -= tr; b[2 * (i * m + j) + 1] -= ti;
+            }
+        }
+    }
+    for (i = n - 1; i >= 0; i--) {
+        double pr = a[2 * (i * n + i)], pi = a[2 * (i * n + i) + 1], q = pr * pr + pi * pi;
+        for (j = 0; j < m; j++) {
+            double sr = b[2 * (i * m + j)], si = b[2 * (i * m + j) + 1];
+            for (k = i + 1; k < n; k++) {
+                double tr, ti;
+                cmul(a[2 * (i * n + k)], a[2 * (i * n + k) + 1], b[2 * (k * m + j)], b[2 * (k * m + j) + 1], &tr, &ti);
+                sr -= tr; si -= ti;
+            }
+            cmul(sr, si, pr / q, -pi / q, &b[2 * (i * m + j)], &b[2 * (i * m + j) + 1]);
+        }
+    }
+    return 0;
+}
+
+/* T(lambda) as the Schur complement of A - lambda I: RK + lambda RC - lambda^2 I
+ * + RE L^-1 (FK + lambda FC), L = lambda I - D, D the whole lag block of A
+ * (dense), and its derivative RC - 2 lambda I + RE (L^-1 FC - L^-2 (FK + lambda FC)) */
+static int schur_T(int nd, int ns, const double *A, double lr, double li, double *T, double *dT)
+{
+    int nls = ns - 2 * nd, i, j, k;
+    size_t nn = (size_t)nls * nls;
+    double *L = (double *)malloc(sizeof(double) * 2 * (2 * nn + 3 * (size_t)nls * nd));
+    double *L2 = L + 2 * nn, *B = L2 + 2 * nn, *B2 = B + 2 * (size_t)nls * 2 * nd;
+    if (!L) return 1;
+    for (i = 0; i < nls; i++) {
+        for (j = 0; j < nls; j++) {
+            L[2 * (i * nls + j)] = (i == j ? lr : 0.0) - A[(size_t)(2 * nd + i) * ns + 2 * nd + j];
+            L[2 * (i * nls + j) + 1] = i == j ? li : 0.0;
+        }
+        for (j = 0; j < nd; j++) {   /* B = [FK + lambda FC, FC] */
+            double fk = A[(size_t)(2 * nd + i) * ns + j], fc = A[(size_t)(2 * nd + i) * ns + nd + j];
+            B[2 * (i * 2 * nd + j)] = fk + lr * fc;
+            B[2 * (i * 2 * nd + j) + 1] = li * fc;
+            B[2 * (i * 2 * nd + nd + j)] = fc;
+            B[2 * (i * 2 * nd + nd + j) + 1] = 0.0;
+        }
+    }
+    memcpy(L2, L, sizeof(double) * 2 * nn);
+    if (csolve(nls, L, 2 * nd, B)) { free(L); return 1; }
+    for (i = 0; i < nls; i++)
+        for (j = 0; j < nd; j++) {
+            B2[2 * (i * nd + j)] = B[2 * (i * 2 * nd + j)];
+            B2[2 * (i * nd + j) + 1] = B[2 * (i * 2 * nd + j) + 1];
+        }
+    if (csolve(nls, L2, nd, B2)) { free(L); return 1; }
+    for (i = 0; i < nd; i++)
+        for (j = 0; j < nd; j++) {
+            double rk = A[(size_t)(nd + i) * ns + j], rc = A[(size_t)(nd + i) * ns + nd + j];
+            double tr = rk + lr * rc - (i == j ? lr * lr - li * li : 0.0), ti = li * rc - (i == j ? 2 * lr * li : 0.0);
+            double dr = rc - (i == j ? 2 * lr : 0.0), di = i == j ? -2 * li : 0.0;
+            for (k = 0; k < nls; k++) {
+                double re = A[(size_t)(nd + i) * ns + 2 * nd + k];
+                tr += re * B[2 * (k * 2 * nd + j)];
+                ti += re * B[2 * (k * 2 * nd + j) + 1];
+                dr += re * (B[2 * (k * 2 * nd + nd + j)] - B2[2 * (k * nd + j)]);
+                di += re * (B[2 * (k * 2 * nd + nd + j) + 1] - B2[2 * (k * nd + j) + 1]);
+            }
+            T[2 * (i * nd + j)] = tr; T[2 * (i * nd + j) + 1] = ti;
+            dT[2 * (i * nd + j)] = dr; dT[2 * (i * nd + j) + 1] = di;
+        }
+    free(L);
+    return 0;
+}
+
+static double frob(int m, const double *a, int stride)
+{
+    double s = 0.0;
+    int i;
+    for (i = 0; i < m; i++) s += a[i * stride] * a[i * stride];
+    return sqrt(s);
+}
+
+static double cnorm(int m, const double *a)
+{
+    double s = 0.0;
+    int i;
+    for (i = 0; i < 2 * m; i++) s += a[i] * a[i];
+    return sqrt(s);
+}
+
+/* 1. T and T' at complex points against the Schur complement of A */
+static void test_T_values(void)
+{
+    static const char *const names[3] = {"table5_m70_a045", "goland", "tn2121_05"};
+    double worst_T = 0.0, worst_dT = 0.0;
+    int iw;
+    TEST_GROUP("rational eigenproblem: T(lambda) = the Schur complement of A - lambda I, dT/dlambda");
+    for (iw = 0; iw < 3; iw++) {
+        rwing w;
+        aeroel_rational rt;
+        aeroel_flow f;
+        int nd, ns, ip;
+        double *A, *T, *Tr, *Tp, *Tm, *dT;
+        (void)Tm;
+        if (rwing_open(&w, names[iw], -1) != AEROEL_OK) { CHECK(0, "%s: open", names[iw]); continue; }
+        nd = w.ae.ndof; ns = w.ae.nstate;
+        A = (double *)malloc(sizeof(double) * ((size_t)ns * ns + 10 * (size_t)nd * nd));
+        T = A + (size_t)ns * ns; Tr = T + 2 * nd * nd; Tp = Tr + 2 * nd * nd; Tm = Tp + 2 * nd * nd; dT = Tm + 2 * nd * nd;
+        f.density = 1.225; f.speed_of_sound = 340.0; f.mach = 0.45;
+        CHECK_STATUS(aeroel_rational_init(&rt, &w.ae), AEROEL_OK);
+        CHECK_STATUS(aeroel_rational_form(&rt, &w.ae, &f), AEROEL_OK);
+        CHECK_STATUS(aeroel_state_matrix(&w.ae, &f, A, ns), AEROEL_OK);
+        /* compressible: 3 real poles and 3 oscillating pairs; incompressible: 3 real */
+        CHECK(rt.npole == (w.m.wing.model == AEROEL_AERO_COMPRESSIBLE ? 6 : 3), "%s: %d distinct poles",
+              names[iw], rt.npole);
+        for (ip = 0; ip < 3; ip++) {
+            /* points of the size of the flutter eigenvalues, one near the real axis */
+            static const double pts[3][2] = {{-3.0, 25.0}, {0.7, 140.0}, {-0.2, 0.01}};
+            double lam[2], e, er;
+            int i;
+            lam[0] = pts[ip][0]; lam[1] = pts[ip][1];
+            CHECK_STATUS(aeroel_rational_eval(&rt, lam, T, dT), AEROEL_OK);
+            CHECK(schur_T(nd, ns, A, lam[0], lam[1], Tr, Tp) == 0, "reference solve");
+            for (i = 0; i < 2 * nd * nd; i++) { Tr[i] -= T[i]; Tp[i] -= dT[i]; }
+            /* 1e-13: the two evaluations differ by the round-off of sums of
+               terms up to ||RK|| ~ omega_max^2 and of the poles' terms */
+            e = cnorm(nd * nd, Tr) / cnorm(nd * nd, T);
+            CHECK(e <= 1e-13, "%s at %g%+gi: ||T - Schur complement|| / ||T|| = %.3g", names[iw], lam[0], lam[1], e);
+            er = cnorm(nd * nd, Tp) / cnorm(nd * nd, dT);
+            CHECK(er <= 1e-13, "%s at %g%+gi: ||dT/dlambda - its Schur form|| / ||dT|| = %.3g", names[iw], lam[0],
+                  lam[1], er);
+            if (e > worst_T) worst_T = e;
+            if (er > worst_dT) worst_dT = er;
+        }
+        /* argument checks */
+        {
+            double lam[2] = {rt.pole[0], 0.0};
+            CHECK_STATUS(aeroel_rational_eval(&rt, lam, T, NULL), AEROEL_ERR_VALUE);
+        }
+        aeroel_rational_free(&rt);
+        free(A);
+        rwing_close(&w);
+    }
+    printf("   T against the Schur complement %.2g, dT/dlambda %.2g (relative, Frobenius)\n", worst_T, worst_dT);
+}
+
+/* A's eigenvalue refined on A alone: inverse iteration (A - lambda I) y = x,
+ * lambda <- lambda + x^H x / x^H y, four steps from the QR value */
+static void refine_on_A(int ns, const double *A, double *lam, double *x, double *work)
+{
+    int it, i, j;
+    for (it = 0; it < 4; it++) {
+        double *M = work, *y = work + 2 * (size_t)ns * ns, ur = 0.0, ui = 0.0, yr = 0.0, yi = 0.0, nr = 0.0, q;
+        for (i = 0; i < ns; i++)
+            for (j = 0; j < ns; j++) {
+                M[2 * ((size_t)i * ns + j)] = A[(size_t)i * ns + j] - (i == j ? lam[0] : 0.0);
+                M[2 * ((size_t)i * ns + j) + 1] = i == j ? -lam[1] : 0.0;
+            }
+        memcpy(y, x, sizeof(double) * 2 * ns);
+        if (csolve(ns, M, 1, y)) return;
+        for (i = 0; i < ns; i++) {
+            ur += x[2 * i] * x[2 * i] + x[2 * i + 1] * x[2 * i + 1];
+            yr += x[2 * i] * y[2 * i] + x[2 * i + 1] * y[2 * i + 1];
+            yi += x[2 * i] * y[2 * i + 1] - x[2 * i + 1] * y[2 * i];
+        }
+        q = yr * yr + yi * yi;
+        lam[0] += ur * yr / q;
+        lam[1] += -ur * yi / q;
+        (void)ui;
+        for (i = 0; i < 2 * ns; i++) nr += y[i] * y[i];
+        for (i = 0; i < 2 * ns; i++) x[i] = y[i] / sqrt(nr);
+    }
+}
+
+/* 2. every eigenvalue of A, refined on T from the QR value and A's vector,
+ * stays there: to 1e-10 of A's eigenvalue (the QR value, or where that is
+ * more than 1e-11 away, the QR value refined on A by inverse iteration: the
+ * QR values carry errors up to ~2e-10 relative, eps ||A|| times the
+ * condition number, that the inverse iteration removes) or, where T's own
+ * first-order error bound eps theta ||y|| / |lambda| is larger (a few lag
+ * roots, whose elimination into T is ill-conditioned: 2e-8), to that bound;
+ * the backward error of T at round-off, and distinct eigenvalues of A stay
+ * distinct on T */
+static void test_every_eigenvalue(void)
+{
+    int iw, im;
+    double worst = 0.0, worst_be = 0.0, worst_qr = 0.0;
+    int nrefined = 0, ntotal = 0, npole = 0, nkappa = 0;
+    TEST_GROUP("rational eigenproblem: every eigenvalue of A on T, every example wing, M = 0.3 and 0.7");
+    for (iw = 0; iw < NWINGS; iw++)
+        for (im = 0; im < 2; im++) {
+            rwing w;
+            aeroel_rational rt;
+            aeroel_flow f;
+            double *A, *V, *wr, *wi, *lt, *x, *xa, *work, *y;
+            int nd, ns, i, j, g, bad = 0, s;
+            if (rwing_open(&w, wing_files[iw], -1) != AEROEL_OK) { CHECK(0, "%s: open", wing_files[iw]); continue; }
+            nd = w.ae.ndof; ns = w.ae.nstate;
+            A = (double *)malloc(sizeof(double) * (2 * (size_t)ns * ns + 4 * (size_t)ns + 4 * (size_t)nd +
+                                                   2 * (size_t)ns + 2 * (size_t)ns * ns + 2 * (size_t)ns));
+            V = A + (size_t)ns * ns; wr = V + (size_t)ns * ns; wi = wr + ns; lt = wi + ns;
+            x = lt + 2 * ns; y = x + 2 * nd; xa = y + 2 * nd; work = xa + 2 * ns;
+            f.density = w.m.density; f.speed_of_sound = w.m.speed_of_sound; f.mach = im == 0 ? 0.3 : 0.7;
+            CHECK_STATUS(aeroel_state_matrix(&w.ae, &f, A, ns), AEROEL_OK);
+            CHECK_STATUS(aeroel_eig(ns, A, ns, wr, wi, V, ns), AEROEL_OK);
+            CHECK_STATUS(aeroel_rational_init(&rt, &w.ae), AEROEL_OK);
+            CHECK_STATUS(aeroel_rational_form(&rt, &w.ae, &f), AEROEL_OK);
+            for (i = 0; i < ns; i++) {
+                aeroel_rational_info inf;
+                double *l = lt + 2 * i, ref[2], e, bebound, etol;
+                int atpole = 0;
+                l[0] = wr[i]; l[1] = fabs(wi[i]);
+                if (wi[i] < 0.0) continue;
+                for (g = 0; g < rt.npole; g++)   /* a pure lag mode at a pole is not T's */
+                    if (hypot(wr[i] - rt.pole[2 * g], fabs(wi[i]) - rt.pole[2 * g + 1]) <=
+                        1e-9 * hypot(rt.pole[2 * g], rt.pole[2 * g + 1]))
+                        atpole = 1;
+                if (atpole) { npole++; continue; }
+                ntotal++;
+                for (j = 0; j < nd; j++) { x[2 * j] = V[(size_t)j * ns + i]; x[2 * j + 1] = wi[i] > 0.0 ? V[(size_t)j * ns + i + 1] : 0.0; }
+                s = aeroel_rational_newton(&rt, l, 0.0, x, y, &inf);
+                if (s != AEROEL_OK) { bad++; CHECK(0, "%s M %g: Newton from %g%+gi: status %d", wing_files[iw], f.mach, wr[i], wi[i], s); continue; }
+                ref[0] = wr[i]; ref[1] = wi[i];
+                e = hypot(l[0] - ref[0], l[1] - ref[1]) / hypot(ref[0], ref[1]);
+                if (e > worst_qr) worst_qr = e;
+                if (e > 1e-11) {
+                    for (j = 0; j < ns; j++) { xa[2 * j] = V[(size_t)j * ns + i]; xa[2 * j + 1] = wi[i] > 0.0 ? V[(size_t)j * ns + i + 1] : 0.0; }
+                    refine_on_A(ns, A, ref, xa, work);
+                    e = hypot(l[0] - ref[0], l[1] - ref[1]) / hypot(ref[0], ref[1]);
+                    nrefined++;
+                }
+                {   /* T's own condition: |d lambda| <= ||y|| ||dT|| for ||x|| = 1 and
+                       y^H T' x = 1; a perturbation of eps theta(lambda), the size of
+                       T's terms, moves lambda by kappa = eps theta ||y|| / |lambda| */
+                    double th = frob(nd * nd, rt.RK, 1) + hypot(l[0], l[1]) * frob(nd * nd, rt.RC, 1) +
+                                (l[0] * l[0] + l[1] * l[1]) * sqrt((double)nd), kap;
+                    for (g = 0; g < rt.npole; g++) {
+                        double hk = frob(2 * nd * nd, rt.HK + 2 * (size_t)nd * nd * g, 1),
+                               hc = frob(2 * nd * nd, rt.HC + 2 * (size_t)nd * nd * g, 1);
+                        double h1 = (hk + hypot(l[0], l[1]) * hc) / hypot(l[0] - rt.pole[2 * g], l[1] - rt.pole[2 * g + 1]);
+                        th += rt.pole[2 * g + 1] != 0.0 ? h1 + (hk + hypot(l[0], l[1]) * hc) /
+                                                                   hypot(l[0] - rt.pole[2 * g], l[1] + rt.pole[2 * g + 1])
+                                                        : h1;
+                    }
+                    kap = 2.2e-16 * th * cnorm(nd, y) / hypot(l[0], l[1]);
+                    etol = 1e-10;
+                    if (kap > etol) {      /* T itself cannot hold it to 1e-10 */
+                        etol = kap;
+                        if (e > 1e-10) nkappa++;
+                    }
+                }
+                if (e > worst) worst = e;
+                {   /* round-off, or for an eigenvalue in a cluster of A's (the
+                       lag roots of the high Legendre components come within
+                       1e-6 of each other) the vector's own accuracy, 1e-14
+                       |lambda| / gap (eps / relative gap, with a margin) */
+                    double gap = INFINITY;
+                    for (j = 0; j < ns; j++)
+                        if (j != i && !(wr[j] == wr[i] && wi[j] == -wi[i])) {
+                            double d = hypot(wr[j] - wr[i], wi[j] - wi[i]);
+                            if (d < gap) gap = d;
+                        }
+                    bebound = 1e-14 * hypot(ref[0], ref[1]) / gap;
+                    if (bebound < 1e-13) bebound = 1e-13;
+                }
+                if (inf.backward_error / bebound > worst_be) worst_be = inf.backward_error / bebound;
+                if (e > etol || inf.backward_error > bebound) {
+                    bad++;
+                    CHECK(0, "%s M %g: A's %.12g%+.12gi, T's %.12g%+.12gi: rel. %.3g, backward error %.3g",
+                          wing_files[iw], f.mach, ref[0], ref[1], l[0], l[1], e, inf.backward_error);
+                }
+            }
+            for (i = 0; i < ns; i++)            /* distinct stay distinct */
+                for (j = i + 1; j < ns; j++) {
+                    double dA, dT;
+                    if (wi[i] < 0.0 || wi[j] < 0.0) continue;
+                    dA = hypot(wr[i] - wr[j], fabs(wi[i]) - fabs(wi[j]));
+                    dT = hypot(lt[2 * i] - lt[2 * j], lt[2 * i + 1] - lt[2 * j + 1]);
+                    if (dA > 1e-8 * hypot(wr[i], wi[i]) && !(dT > 0.5 * dA)) {
+                        bad++;
+                        CHECK(0, "%s M %g: eigenvalues %d, %d of A merge on T", wing_files[iw], f.mach, i, j);
+                    }
+                }
+            CHECK(bad == 0, "%s M %g: every eigenvalue of A (%d) is T's", wing_files[iw], f.mach, ns);
+            aeroel_rational_free(&rt);
+            free(A);
+            rwing_close(&w);
+        }
+    printf("   %d eigenvalues (%d at a pole, skipped): T against A %.2g relative (%d refined on A; "
+           "the QR values %.2g), %d beyond 1e-10 within T's condition eps theta ||y|| / |lambda|; "
+           "backward error of T %.2g of its bound\n", ntotal, npole, worst, nrefined, worst_qr, nkappa, worst_be);
+}
+
+/* 3. the left vector: y^H T = 0, and d lambda / dM = -y^H (dT/dM) x against
+ * the central difference of the eigenvalue refined at M +- h */
+static void test_left_vector(void)
+{
+    rwing w;
+    aeroel_rational rt;
+    aeroel_rational_info inf;
+    aeroel_flow f;
+    double lam[2] = {-1.7, 21.3}, *x, *y, *T, *Tp, *r, h = 1e-4, lp[2], lm[2], dr = 0.0, di = 0.0, e, res;
+    int nd, i, j;
+    TEST_GROUP("rational eigenproblem: left vector, d lambda / dM of the Fig. 13 wing's flutter root");
+    if (rwing_open(&w, "table5_m70_a045", -1) != AEROEL_OK) { CHECK(0, "open"); return; }
+    nd = w.ae.ndof;
+    x = (double *)calloc((size_t)(6 * nd + 4 * nd * nd), sizeof(double));
+    y = x + 2 * nd; r = y + 2 * nd; T = r + 2 * nd; Tp = T + 2 * nd * nd;
+    f.density = w.m.density; f.speed_of_sound = w.m.speed_of_sound; f.mach = 0.5;
+    CHECK_STATUS(aeroel_rational_init(&rt, &w.ae), AEROEL_OK);
+    CHECK_STATUS(aeroel_rational_form(&rt, &w.ae, &f), AEROEL_OK);
+    CHECK_STATUS(aeroel_rational_newton(&rt, lam, 0.0, x, y, &inf), AEROEL_OK);   /* automatic start */
+    CHECK(fabs(lam[1] - 21.26) < 0.01 && inf.factorizations <= 8, "the root near -1.69 + 21.26i (%g%+gi), %d factorizations",
+          lam[0], lam[1], inf.factorizations);
+    aeroel_rational_eval(&rt, lam, T, NULL);
+    for (j = 0; j < nd; j++) {            /* r = T^H y */
+        double sr = 0.0, si = 0.0;
+        for (i = 0; i < nd; i++) {
+            double tr = T[2 * (i * nd + j)], ti = -T[2 * (i * nd + j) + 1];
+            sr += tr * y[2 * i] - ti * y[2 * i + 1];
+            si += tr * y[2 * i + 1] + ti * y[2 * i];
+        }
+        r[2 * j] = sr; r[2 * j + 1] = si;
+    }
+    res = cnorm(nd, r) / (cnorm(nd * nd, T) * cnorm(nd, y));
+    /* 1e-14: round-off of the left inverse-iteration step (measured ~1e-17) */
+    CHECK(res <= 1e-14, "||T^H y|| / (||T|| ||y||) = %.3g", res);
+    /* dT/dM at fixed lambda by central differences in M, h = 1e-4 */
+    f.mach = 0.5 + h; aeroel_rational_form(&rt, &w.ae, &f); aeroel_rational_eval(&rt, lam, Tp, NULL);
+    f.mach = 0.5 - h; aeroel_rational_form(&rt, &w.ae, &f); aeroel_rational_eval(&rt, lam, T, NULL);
+    for (i = 0; i < 2 * nd * nd; i++) Tp[i] = (Tp[i] - T[i]) / (2.0 * h);
+    for (i = 0; i < nd; i++) {            /* -y^H Tp x */
+        double sr = 0.0, si = 0.0;
+        for (j = 0; j < nd; j++) {
+            double tr = Tp[2 * (i * nd + j)], ti = Tp[2 * (i * nd + j) + 1];
+            sr += tr * x[2 * j] - ti * x[2 * j + 1];
+            si += tr * x[2 * j + 1] + ti * x[2 * j];
+        }
+        dr -= y[2 * i] * sr + y[2 * i + 1] * si;
+        di -= y[2 * i] * si - y[2 * i + 1] * sr;
+    }
+    lp[0] = lm[0] = lam[0]; lp[1] = lm[1] = lam[1];
+    f.mach = 0.5 + h; aeroel_rational_form(&rt, &w.ae, &f);
+    memcpy(r, x, sizeof(double) * 2 * nd);
+    CHECK_STATUS(aeroel_rational_newton(&rt, lp, 0.0, r, NULL, NULL), AEROEL_OK);
+    f.mach = 0.5 - h; aeroel_rational_form(&rt, &w.ae, &f);
+    memcpy(r, x, sizeof(double) * 2 * nd);
+    CHECK_STATUS(aeroel_rational_newton(&rt, lm, 0.0, r, NULL, NULL), AEROEL_OK);
+    e = hypot(dr - (lp[0] - lm[0]) / (2 * h), di - (lp[1] - lm[1]) / (2 * h)) / hypot(dr, di);
+    /* both are O(h^2) = 1e-8 from the derivative; round-off 1e-12 / h */
+    CHECK(e <= 1e-6, "d lambda / dM = %.8g%+.8gi from the vectors, %.3g off the difference of eigenvalues", dr, di, e);
+    aeroel_rational_free(&rt);
+    free(x);
+    rwing_close(&w);
+}
+
+/* 4. the default search (on T) against the full eigen-decompositions
+ * (AEROEL_SEARCH_EIG, its bracket refined to 1e-9 so that both report the
+ * critical eigenvalue at the same Mach number) on every example wing; the
+ * tolerances: M 1e-6 (the brief's), frequency and gaps 1e-6 relative,
+ * shares 1e-6 (both are within 1e-9 in M of each other, and these move by
+ * less than 100 x dM) */
+static void test_search_paths(void)
+{
+    int iw, nfast = 0, ncoal = 0, n = 0;
+    double worst_m = 0.0, worst_f = 0.0;
+    TEST_GROUP("boundary search: on T against the full eigen-decompositions, every example wing");
+    for (iw = 0; iw < NWINGS; iw++) {
+        rwing w;
+        aeroel_search o;
+        aeroel_instability rn, ro;
+        int k;
+        if (rwing_open(&w, wing_files[iw], -1) != AEROEL_OK) { CHECK(0, "%s: open", wing_files[iw]); continue; }
+        memset(&o, 0, sizeof o);
+        CHECK_STATUS(aeroel_stability(&w.ae, w.m.density, w.m.speed_of_sound, &o, &rn), AEROEL_OK);
+        o.method = AEROEL_SEARCH_EIG; o.tol = 1e-9;
+        CHECK_STATUS(aeroel_stability(&w.ae, w.m.density, w.m.speed_of_sound, &o, &ro), AEROEL_OK);
+        CHECK(ro.path == 0 && ro.nrational == 0, "%s: AEROEL_SEARCH_EIG uses no T", wing_files[iw]);
+        n++;
+        if (rn.path & 1) nfast++;
+        if (rn.path & 2) ncoal++;
+        CHECK(rn.type == ro.type && !strcmp(rn.code, ro.code) && rn.at_start == ro.at_start &&
+              rn.branch == ro.branch && rn.resolved == ro.resolved && rn.coalescence == ro.coalescence,
+              "%s: type %d/%d, code %s/%s, branch %d/%d", wing_files[iw], rn.type, ro.type, rn.code, ro.code,
+              rn.branch, ro.branch);
+        if (rn.type == AEROEL_STABLE) continue;
+        if (fabs(rn.mach - ro.mach) > worst_m) worst_m = fabs(rn.mach - ro.mach);
+        if (fabs(rn.frequency - ro.frequency) > worst_f * (ro.frequency + 1.0))
+            worst_f = fabs(rn.frequency - ro.frequency) / (ro.frequency + 1.0);
+        CHECK_ABS(rn.mach, ro.mach, 1e-6, wing_files[iw]);
+        CHECK_ABS(rn.frequency, ro.frequency, 1e-6 * (ro.frequency + 1.0), "frequency");
+        for (k = 0; k < 3; k++) CHECK_ABS(rn.share[k], ro.share[k], 1e-6, "strain-energy share");
+        if (rn.type == AEROEL_FLUTTER && isfinite(ro.gap_start)) {
+            CHECK_REL(rn.gap_start, ro.gap_start, 1e-6, "gap at mach_from");
+            CHECK_REL(rn.gap_onset, ro.gap_onset, 1e-6, "gap at the onset");
+        }
+        rwing_close(&w);
+    }
+    printf("   %d wings: %d refined on T, %d with the coalescence on T; |dM| <= %.2g, frequency %.2g\n", n,
+           nfast, ncoal, worst_m, worst_f);
+}
+
+/* 5. M_f of the Fig. 13 wing does not depend on n: the crossing Re lambda = 0
+ * itself, not a threshold (issue 12: to 1e-5 for n = 12 ... 32) */
+static void test_mf_convergence(void)
+{
+    static const int ns[4] = {12, 16, 24, 32};
+    double m[4], lo = INFINITY, hi = -INFINITY;
+    int i;
+    TEST_GROUP("boundary search: M_f of the Fig. 13 wing for n = 12, 16, 24, 32");
+    for (i = 0; i < 4; i++) {
+        cli_wing cw;
+        cli_model cm;
+        aeroel_aeroelastic ae;
+        aeroel_search o;
+        aeroel_instability r;
+        m[i] = NAN;
+        if (cli_load(&cw, "examples/wings/table5_m70_a045.ini", -1)) { CHECK(0, "load"); return; }
+        cw.val[K_MODES] = ns[i]; cw.set[K_MODES] = 1;
+        if (cli_build(&cw, -1, &cm)) { CHECK(0, "build"); return; }
+        CHECK_STATUS(aeroel_aeroelastic_init(&ae, &cm.st, &cm.wing), AEROEL_OK);
+        memset(&o, 0, sizeof o);
+        o.skip_coalescence = 1;
+        CHECK_STATUS(aeroel_stability(&ae, cm.density, cm.speed_of_sound, &o, &r), AEROEL_OK);
+        CHECK(r.type == AEROEL_FLUTTER && (r.path & 1), "n = %d: flutter refined on T (path %d)", ns[i], r.path);
+        m[i] = r.mach;
+        if (m[i] < lo) lo = m[i];
+        if (m[i] > hi) hi = m[i];
+        aeroel_aeroelastic_free(&ae);
+        cli_model_free(&cm);
+    }
+    printf("   M_f = %.8f, %.8f, %.8f, %.8f\n", m[0], m[1], m[2], m[3]);
+    CHECK(hi - lo <= 1e-5, "M_f spread %.3g <= 1e-5 over n = 12 ... 32", hi - lo);
+}
+
+void test_rational(void)
+{
+    test_T_values();
+    test_every_eigenvalue();
+    test_left_vector();
+    test_search_paths();
+    test_mf_convergence();
+}
