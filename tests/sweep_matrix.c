@@ -8,6 +8,10 @@
  *    Theodorsen) finds the same instability: then it is the strip model's own
  *    physics (README, "No spurious instability"), not an artefact of the
  *    finite-state loads or of the discretisation.
+ *    Every state-space search is run on T (the default) and with the full
+ *    eigen-decompositions: the same type and code, M within 1e-6, or the
+ *    full path later by its threshold (Re lambda > 1e-13 rho(A); slow
+ *    crossings at rho -> 0), with A's eigenvalues at T's crossing below it.
  * 2. Sea level: an instability, where there is one, is one of the six lowest
  *    branches and resolved (aeroel_instability.branch, .resolved), and its
  *    Mach number changes by less than 1 % from n = 12 to 16.
@@ -91,15 +95,55 @@ static void wing_close(wing *w)
 #define RHO0 1e-6   /* vanishing density, kg/m^3 */
 #define SOS 340.0
 
+/* the state-space search on T (default) and with the full eigen-decompositions
+ * (AEROEL_SEARCH_EIG): the same type, M within 1e-6 (issue 12) */
+static int npath, nfast, nbiased;
+static double worst_path, worst_bias;
 static int search(int id, double sweep, int model, int n, double rho, int pk, aeroel_instability *r)
 {
     wing w;
     aeroel_search o;
+    aeroel_instability re;
     int s;
     memset(&o, 0, sizeof o);
     o.mach_from = 0.05; o.mach_to = 0.9; o.step = 0.05; o.skip_coalescence = 1;
     if ((s = wing_open(&w, id, sweep, model, n)) != AEROEL_OK) return s;
     s = pk ? aeroel_flutter_pk(&w.ae, rho, SOS, &o, r) : aeroel_stability(&w.ae, rho, SOS, &o, r);
+    if (!pk && s == AEROEL_OK) {
+        int biased = 0;
+        o.method = AEROEL_SEARCH_EIG;
+        s = aeroel_stability(&w.ae, rho, SOS, &o, &re);
+        if (s == AEROEL_OK && re.type == r->type && r->type != AEROEL_STABLE && !r->at_start &&
+            fabs(re.mach - r->mach) > 1e-6 && re.mach > r->mach) {
+            /* the full path counts Re lambda > 1e-13 rho(A) as unstable: where
+               the root crosses slowly (rho -> 0) it answers late, at that
+               threshold. Then T's crossing must be a true zero: every
+               eigenvalue of A there at most that threshold */
+            int ns = w.ae.nstate, i;
+            double *A = (double *)malloc(sizeof(double) * ((size_t)ns * ns + 2 * (size_t)ns)), g = -INFINITY, rad = 0.0;
+            aeroel_flow f;
+            f.density = rho; f.speed_of_sound = SOS; f.mach = r->mach;
+            if (A && aeroel_state_matrix(&w.ae, &f, A, ns) == AEROEL_OK &&
+                aeroel_eigvals(ns, A, ns, A + (size_t)ns * ns, A + (size_t)ns * ns + ns) == AEROEL_OK) {
+                for (i = 0; i < ns; i++) {
+                    double a = A[(size_t)ns * ns + i], b = A[(size_t)ns * ns + ns + i];
+                    if (a > g) g = a;
+                    if (hypot(a, b) > rad) rad = hypot(a, b);
+                }
+                biased = g <= 1e-13 * rad;
+            }
+            free(A);
+            if (biased) { nbiased++; if (re.mach - r->mach > worst_bias) worst_bias = re.mach - r->mach; }
+        }
+        CHECK(s == AEROEL_OK && re.type == r->type && !strcmp(re.code, r->code) &&
+              (r->type == AEROEL_STABLE || fabs(re.mach - r->mach) <= 1e-6 || biased),
+              "%s sweep %g model %d n %d rho %g: on T %d %s M %.8f, full %d %s M %.8f", wname[id], sweep, model, n,
+              rho, r->type, r->code, r->mach, re.type, re.code, re.mach);
+        npath++;
+        if (r->path & 1) nfast++;
+        if (r->type != AEROEL_STABLE && !biased && fabs(re.mach - r->mach) > worst_path)
+            worst_path = fabs(re.mach - r->mach);
+    }
     wing_close(&w);
     return s;
 }
@@ -225,6 +269,9 @@ int main(int argc, char **argv)
     printf("   rho -> 0: %d searches stable to M = 0.9, %d unstable as on the exact loads "
            "(largest |dM| against p-k %.4f)\n", nstable, nphys, worst_dm);
     printf("   sea level: %d cases, largest change of M from n = 12 to 16: %.3f %%\n", nsea, 100.0 * worst_sea);
+    printf("   search on T against the full eigen-decompositions: %d searches, %d refined on T, "
+           "largest |dM| %.2g; %d where the full path answers late by its threshold (by up to %.2g; "
+           "A stable to it at T's crossing)\n", npath, nfast, worst_path, nbiased, worst_bias);
     printf("%d passed, %d failed\n", passed, failed);
     return failed ? 1 : 0;
 }
