@@ -3464,8 +3464,9 @@ static double aeroel__rat_theta(const aeroel_rational *rt, const aeroel__ratp *p
 }
 
 #define AEROEL__NEWTON_MAX 50
-AEROEL_DEF int aeroel_rational_newton(aeroel_rational *rt, double lambda[2], double rtol, double *x,
-                                      double *y, aeroel_rational_info *info)
+/* final: the extra factorization at the converged lambda (y, backward error) */
+static int aeroel__rat_newton(aeroel_rational *rt, double lambda[2], double rtol, double *x, double *y,
+                              aeroel_rational_info *info, int final)
 {
     aeroel__ratp p;
     double lr, li, dprev = INFINITY, d = INFINITY, w0;
@@ -3544,7 +3545,7 @@ AEROEL_DEF int aeroel_rational_newton(aeroel_rational *rt, double lambda[2], dou
         dprev = d;
     }
     if (!done) return AEROEL_ERR_NOCONV;
-    if (y || info) {
+    if (final) {
         /* one more factorization at the converged lambda: x refined by one
            inverse-iteration step, the left vector, the backward error */
         double tr, ti, q = 0.0, r = 0.0;
@@ -3577,6 +3578,12 @@ AEROEL_DEF int aeroel_rational_newton(aeroel_rational *rt, double lambda[2], dou
     if (info) info->correction = d;
     lambda[0] = lr; lambda[1] = li;
     return AEROEL_OK;
+}
+
+AEROEL_DEF int aeroel_rational_newton(aeroel_rational *rt, double lambda[2], double rtol, double *x,
+                                      double *y, aeroel_rational_info *info)
+{
+    return aeroel__rat_newton(rt, lambda, rtol, x, y, info, y != NULL || info != NULL);
 }
 
 /* ========================================================================== */
@@ -5544,6 +5551,9 @@ static void aeroel__rmatvec2(int n, const double *M, const double *x, double *y)
  * MAC bound is dropped. Returns 1 to decline (the caller then uses
  * aeroel__coalescence). */
 #define AEROEL__COAL_HALVINGS 4
+/* Newton's tolerance in the tracking: quadratic convergence leaves ~1e-14
+ * relative after a correction of 1e-7 */
+#define AEROEL__TRACK_RTOL 1e-7
 typedef struct aeroel__ctrack {
     aeroel_aeroelastic *ae;
     aeroel_rational *rt;
@@ -5566,7 +5576,7 @@ static int aeroel__ctrack_step(aeroel__ctrack *c, double mb, int depth)
         l[0] = c->lam[2 * k] + t * (c->lam[2 * k] - c->lamp[2 * k]);
         l[1] = c->lam[2 * k + 1] + t * (c->lam[2 * k + 1] - c->lamp[2 * k + 1]);
         memcpy(c->nx + (size_t)2 * nd * k, c->x + (size_t)2 * nd * k, sizeof(double) * 2 * nd);
-        s_ = aeroel_rational_newton(c->rt, l, 1e-10, c->nx + (size_t)2 * nd * k, NULL, &inf);
+        s_ = aeroel__rat_newton(c->rt, l, AEROEL__TRACK_RTOL, c->nx + (size_t)2 * nd * k, NULL, &inf, 0);
         c->nfac += inf.factorizations;
         if (s_ == AEROEL_ERR_NOCONV) ok = 0;
         else if (s_ != AEROEL_OK) return s_;
@@ -5646,7 +5656,7 @@ static int aeroel__coal_rational(aeroel_aeroelastic *ae, aeroel_rational *rt, ae
         l[0] = 0.0; l[1] = wk0;
         for (i = 0; i < nd; i++) { x[2 * i] = c.md.shapes[(size_t)i * nd + k]; x[2 * i + 1] = 0.0; }
         memcpy(c.nx, x, sizeof(double) * 2 * nd);
-        s_ = aeroel_rational_newton(rt, l, 1e-10, x, NULL, &inf);
+        s_ = aeroel__rat_newton(rt, l, AEROEL__TRACK_RTOL, x, NULL, &inf, 0);
         c.nfac += inf.factorizations;
         if (s_ == AEROEL_ERR_NOCONV) { s_ = 1; break; }
         if (s_ != AEROEL_OK) break;
@@ -5694,123 +5704,163 @@ done:
     return s_;
 }
 
+/* The crossing of one root (c->lu at c->mu, c->ll at c->ml, refined on T
+ * already) by the Illinois variant of false position; 1 declines */
+typedef struct aeroel__cross {
+    double ml, mu, ll[2], lu[2], gl, gu, mach, *xl, *xu, size;   /* size: |lambda| at the coarse mu */
+    int cplx;
+} aeroel__cross;
+
+static int aeroel__rat_cross(aeroel_aeroelastic *ae, aeroel_rational *rt, aeroel_flow f, double wtol,
+                             aeroel__cross *c, double *xt, double *Mx, aeroel_instability *res)
+{
+    aeroel_rational_info inf;
+    double gl = c->gl, gu = c->gu, wprev = 2.0 * (c->mu - c->ml);
+    int nd = ae->ndof, it, side = 0, s_;
+    for (it = 0; it < 200 && c->mu - c->ml > wtol; it++) {
+        double mt = c->mu - gu * (c->mu - c->ml) / (gu - gl), t, pr, pi_, lt[2];
+        const double *xn;
+        if (!(mt > c->ml && mt < c->mu) || (it % 2 == 0 && c->mu - c->ml > 0.5 * wprev)) mt = 0.5 * (c->ml + c->mu);
+        if (it % 2 == 0) wprev = c->mu - c->ml;
+        /* a root estimate within 0.4 wtol of an end: step past it, closing the bracket */
+        if (mt < c->ml + 0.4 * wtol) mt = c->ml + 0.4 * wtol;
+        if (mt > c->mu - 0.4 * wtol) mt = c->mu - 0.4 * wtol;
+        t = (mt - c->ml) / (c->mu - c->ml);
+        pr = c->ll[0] + t * (c->lu[0] - c->ll[0]); pi_ = c->ll[1] + t * (c->lu[1] - c->ll[1]);
+        xn = t < 0.5 ? c->xl : c->xu;
+        memcpy(xt, xn, sizeof(double) * 2 * nd);
+        lt[0] = pr; lt[1] = pi_;
+        f.mach = mt;
+        if ((s_ = aeroel_rational_form(rt, ae, &f)) != AEROEL_OK) return s_;
+        s_ = aeroel__rat_newton(rt, lt, 1e-10, xt, NULL, &inf, 0);
+        res->nrational += inf.factorizations;
+        if (s_ == AEROEL_ERR_NOCONV) return 1;
+        if (s_ != AEROEL_OK) return s_;
+        aeroel__rmatvec2(nd, ae->st->M, xt, Mx);
+        if ((lt[1] != 0.0) != c->cplx || aeroel__cmac(nd, ae->st->M, xn, xt, Mx) < 0.5 ||
+            !(hypot(lt[0] - pr, lt[1] - pi_) <= hypot(c->lu[0] - c->ll[0], c->lu[1] - c->ll[1]) +
+                                                    1e-3 * hypot(pr, pi_)))
+            return 1;
+        if (lt[0] > 0.0) {
+            c->mu = mt; c->lu[0] = lt[0]; c->lu[1] = lt[1]; gu = c->gu = lt[0];
+            memcpy(c->xu, xt, sizeof(double) * 2 * nd);
+            if (side == 1) gl *= 0.5;
+            side = 1;
+        } else {
+            c->ml = mt; c->ll[0] = lt[0]; c->ll[1] = lt[1]; gl = c->gl = lt[0];
+            memcpy(c->xl, xt, sizeof(double) * 2 * nd);
+            if (side == -1) gu *= 0.5;
+            side = -1;
+        }
+    }
+    if (c->mu - c->ml > wtol) return 1;
+    c->mach = c->ml + (c->mu - c->ml) * (0.0 - c->gl) / (c->gu - c->gl);
+    if (!(c->mach >= c->ml && c->mach <= c->mu)) c->mach = c->mu;
+    return AEROEL_OK;
+}
+
 /* The boundary on T after the coarse sweep has bracketed it (ml stable, mu
- * unstable; ml == mu: unstable at the start). It declines (returns 1; the
- * full search follows) unless exactly one eigenvalue (or pair) is unstable
- * at mu. The critical eigenvalue is refined on T at both ends (from the
- * eigenvalues of the sweep, so it stays on A's), then the crossing of its
- * real part is found by the Illinois variant of false position on the
- * bracket, each point refined by Newton from the interpolated eigenvalue,
- * until the bracket is below min(tol, 1e-8); a point whose root is not the
- * tracked one (of the other kind, real or complex; a mass-weighted MAC below
- * 0.5 with the nearer end's vector; or farther from the prediction than the
- * ends' distance + 1e-3 of its size) declines. The Mach number is the
- * zero of the line through the ends' real parts: Re lambda = 0 to
- * O(bracket^2). One eigenvalue solve of A at the final stable end confirms
- * that the tracked root is A's there (within 1e-6) and that no other is
- * unstable (else it declines: a root of a close pair can pass for the
- * other). The vector for shares, branch and code is T's at mu. */
+ * unstable; ml == mu: unstable at the start). Each root unstable at mu (up
+ * to four) is refined on T at both ends (from the eigenvalues of the sweep,
+ * so it stays on A's; at ml the one nearest it), then the crossing of its
+ * real part is found by aeroel__rat_cross: each point refined by Newton
+ * from the interpolated eigenvalue, until the bracket is below min(tol,
+ * 1e-8); a point whose root is not the tracked one (of the other kind, real
+ * or complex; a mass-weighted MAC below 0.5 with the nearer end's vector;
+ * or farther from the prediction than the ends' distance + 1e-3 of its
+ * size) declines (returns 1; the full search follows). The Mach number is
+ * the zero of the line through the ends' real parts: Re lambda = 0 to
+ * O(bracket^2); the earliest crossing is the boundary. One eigenvalue solve
+ * of A at its final stable end confirms that the tracked root is A's there
+ * (within 1e-6 of its size, or at divergence of the sweep's root at mu) and
+ * that no other is unstable (else it declines: a root of a close pair can
+ * pass for the other). The vector for shares, branch and code is T's at mu. */
 static int aeroel__boundary_rational(aeroel_aeroelastic *ae, aeroel_flow f, const aeroel_search *sr,
                                      double ml, double mu, const double *lr, const double *li,
                                      const double *wr, const double *wi, double tol, aeroel_instability *res)
 {
     aeroel_rational rt;
     aeroel_rational_info inf;
-    double *w, *xl, *xu, *xt, *Mx, lu[2], ll[2], lt[2], gl, gu, glt, gut, wtol, wprev, V[6 * AEROEL_MAX_FUNCS];
-    int nd = ae->ndof, ns = ae->nstate, ic, nun = 0, i, s_, it, side = 0, cplx;
-    ic = aeroel__argmax_re(ns, wr, wi);
-    for (i = 0; i < ns; i++) if (wr[i] > tol) nun++;
-    if (nun != (wi[ic] != 0.0 ? 2 : 1)) return 1;
-    cplx = wi[ic] != 0.0;
+    aeroel__cross cr[4], *cb = NULL;
+    double *w, *xt, *Mx, lu[2], wtol, V[6 * AEROEL_MAX_FUNCS], *xu;
+    int nd = ae->ndof, ns = ae->nstate, cand[4], nc = 0, i, j, s_, cplx;
+    for (i = 0; i < ns; i++)
+        if (wr[i] > tol && wi[i] >= 0.0) {
+            if (nc == 4) return 1;
+            cand[nc++] = i;
+        }
+    if (nc == 0) return 1;
     if ((s_ = aeroel_rational_init(&rt, ae)) != AEROEL_OK) return s_;
-    w = (double *)AEROEL_MALLOC(sizeof(double) * (8 * (size_t)nd + 2 * (size_t)ns));
+    /* xt, Mx, then xl, xu of each candidate (2 nd each), then A's spectrum */
+    w = (double *)AEROEL_MALLOC(sizeof(double) * (20 * (size_t)nd + 2 * (size_t)ns));
     if (!w) { aeroel_rational_free(&rt); return AEROEL_ERR_NOMEM; }
-    xl = w; xu = xl + 2 * nd; xt = xu + 2 * nd; Mx = xt + 2 * nd;
-#define AEROEL__RAT_NEWTON(m_, lam, x)                                                         \
-    do {                                                                                       \
-        f.mach = (m_);                                                                         \
-        if ((s_ = aeroel_rational_form(&rt, ae, &f)) != AEROEL_OK) goto done;                  \
-        s_ = aeroel_rational_newton(&rt, lam, 1e-12, x, NULL, &inf);                           \
-        res->nrational += inf.factorizations;                                                  \
-        if (s_ == AEROEL_ERR_NOCONV) { s_ = 1; goto done; }                                    \
-        if (s_ != AEROEL_OK) goto done;                                                        \
-    } while (0)
-    memset(w, 0, sizeof(double) * 6 * (size_t)nd);
-    lu[0] = wr[ic]; lu[1] = wi[ic];
-    AEROEL__RAT_NEWTON(mu, lu, xu);
-    s_ = 1;
-    if (!(hypot(lu[0] - wr[ic], lu[1] - wi[ic]) <= 1e-6 * hypot(wr[ic], wi[ic]) + 1e-300) ||
-        (lu[1] != 0.0) != cplx || !(lu[0] > 0.0))
-        goto done;
-    gu = gut = lu[0];
-    if (ml < mu) {
-        i = aeroel__nearest(ns, lr, li, wr[ic], wi[ic]);
-        ll[0] = lr[i]; ll[1] = li[i];
-        AEROEL__RAT_NEWTON(ml, ll, xl);
+    memset(w, 0, sizeof(double) * 20 * (size_t)nd);
+    xt = w; Mx = xt + 2 * nd;
+    wtol = sr->tol < 1e-8 ? sr->tol : 1e-8;
+    for (j = 0; j < nc; j++) {
+        aeroel__cross *c = cr + j;
+        int ic = cand[j];
+        c->xl = w + (4 + 4 * (size_t)j) * nd;
+        c->xu = c->xl + 2 * nd;
+        c->ml = ml; c->mu = mu;
+        c->cplx = wi[ic] != 0.0;
+        c->lu[0] = wr[ic]; c->lu[1] = wi[ic];
+        c->size = hypot(wr[ic], wi[ic]);
+        f.mach = mu;
+        if ((s_ = aeroel_rational_form(&rt, ae, &f)) != AEROEL_OK) goto done;
+        s_ = aeroel__rat_newton(&rt, c->lu, 1e-10, c->xu, NULL, &inf, 0);
+        res->nrational += inf.factorizations;
+        if (s_ != AEROEL_OK) { if (s_ == AEROEL_ERR_NOCONV) s_ = 1; goto done; }
         s_ = 1;
-        aeroel__rmatvec2(nd, ae->st->M, xu, Mx);
-        if (!(hypot(ll[0] - lr[i], ll[1] - li[i]) <= 1e-6 * hypot(lr[i], li[i]) + 1e-300) ||
-            (ll[1] != 0.0) != cplx || !(ll[0] <= 0.0) || aeroel__cmac(nd, ae->st->M, xl, xu, Mx) < 0.5)
+        if (!(hypot(c->lu[0] - wr[ic], c->lu[1] - wi[ic]) <= 1e-6 * hypot(wr[ic], wi[ic]) + 1e-300) ||
+            (c->lu[1] != 0.0) != c->cplx || !(c->lu[0] > 0.0))
             goto done;
-        gl = glt = ll[0];
-        wtol = sr->tol < 1e-8 ? sr->tol : 1e-8;
-        wprev = 2.0 * (mu - ml);
-        for (it = 0; it < 200 && mu - ml > wtol; it++) {
-            double mt = mu - gu * (mu - ml) / (gu - gl), t, pr, pi_;
-            const double *xn;
-            if (!(mt > ml && mt < mu) || (it % 2 == 0 && mu - ml > 0.5 * wprev)) mt = 0.5 * (ml + mu);
-            if (it % 2 == 0) wprev = mu - ml;
-            /* a root estimate within 0.4 wtol of an end: step past it, closing the bracket */
-            if (mt < ml + 0.4 * wtol) mt = ml + 0.4 * wtol;
-            if (mt > mu - 0.4 * wtol) mt = mu - 0.4 * wtol;
-            t = (mt - ml) / (mu - ml);
-            pr = ll[0] + t * (lu[0] - ll[0]); pi_ = ll[1] + t * (lu[1] - ll[1]);
-            xn = t < 0.5 ? xl : xu;
-            memcpy(xt, xn, sizeof(double) * 2 * nd);
-            lt[0] = pr; lt[1] = pi_;
-            AEROEL__RAT_NEWTON(mt, lt, xt);
-            s_ = 1;
-            aeroel__rmatvec2(nd, ae->st->M, xt, Mx);
-            if ((lt[1] != 0.0) != cplx || aeroel__cmac(nd, ae->st->M, xn, xt, Mx) < 0.5 ||
-                !(hypot(lt[0] - pr, lt[1] - pi_) <= hypot(lu[0] - ll[0], lu[1] - ll[1]) +
-                                                        1e-3 * hypot(pr, pi_)))
-                goto done;
-            s_ = AEROEL_OK;
-            if (lt[0] > 0.0) {
-                mu = mt; lu[0] = lt[0]; lu[1] = lt[1]; gu = gut = lt[0];
-                memcpy(xu, xt, sizeof(double) * 2 * nd);
-                if (side == 1) gl *= 0.5;
-                side = 1;
-            } else {
-                ml = mt; ll[0] = lt[0]; ll[1] = lt[1]; gl = glt = lt[0];
-                memcpy(xl, xt, sizeof(double) * 2 * nd);
-                if (side == -1) gu *= 0.5;
-                side = -1;
-            }
-        }
-        s_ = 1;
-        if (mu - ml > wtol) goto done;
-        {   /* the whole spectrum at the stable end: nothing else unstable
-               there (a root of a close pair taken for the other declines) */
-            aeroel__ratp rp;
-            double g, tl, *er = w + 8 * (size_t)nd, *ei = er + ns, d = INFINITY;
-            int k, kc = -1;
-            aeroel__rat_ptrs(&rt, &rp);
+        c->gu = c->lu[0];
+        c->mach = mu;
+        if (ml < mu) {
+            i = aeroel__nearest(ns, lr, li, wr[ic], wi[ic]);
+            c->ll[0] = lr[i]; c->ll[1] = li[i];
             f.mach = ml;
-            if ((s_ = aeroel__growth(ae, &f, rp.A, er, ei, &g, &tl)) != AEROEL_OK) goto done;
-            res->nsolves++;
+            if ((s_ = aeroel_rational_form(&rt, ae, &f)) != AEROEL_OK) goto done;
+            s_ = aeroel__rat_newton(&rt, c->ll, 1e-10, c->xl, NULL, &inf, 0);
+            res->nrational += inf.factorizations;
+            if (s_ != AEROEL_OK) { if (s_ == AEROEL_ERR_NOCONV) s_ = 1; goto done; }
             s_ = 1;
-            for (k = 0; k < ns; k++)          /* A's copy of the tracked root */
-                if (hypot(er[k] - ll[0], fabs(ei[k]) - ll[1]) < d) { d = hypot(er[k] - ll[0], fabs(ei[k]) - ll[1]); kc = k; }
-            if (!(d <= 1e-6 * hypot(ll[0], ll[1]))) goto done;
-            for (k = 0; k < ns; k++)
-                if (er[k] > tl && !(er[k] == er[kc] && fabs(ei[k]) == fabs(ei[kc]))) goto done;
+            aeroel__rmatvec2(nd, ae->st->M, c->xu, Mx);
+            if (!(hypot(c->ll[0] - lr[i], c->ll[1] - li[i]) <= 1e-6 * hypot(lr[i], li[i]) + 1e-300) ||
+                (c->ll[1] != 0.0) != c->cplx || !(c->ll[0] <= 0.0) || aeroel__cmac(nd, ae->st->M, c->xl, c->xu, Mx) < 0.5)
+                goto done;
+            c->gl = c->ll[0];
+            if ((s_ = aeroel__rat_cross(ae, &rt, f, wtol, c, xt, Mx, res)) != AEROEL_OK) goto done;
         }
-        res->mach = ml + (mu - ml) * (0.0 - glt) / (gut - glt);
-        if (!(res->mach >= ml && res->mach <= mu)) res->mach = mu;
-    } else {
-        res->mach = mu;
+        if (!cb || c->mach < cb->mach) cb = c;
     }
+    s_ = 1;
+    if (ml < mu) {
+        /* the whole spectrum at the stable end: nothing else unstable there */
+        aeroel__ratp rp;
+        double g, tl, *er = w + 20 * (size_t)nd, *ei = er + ns, d = INFINITY, sc;
+        int k, kc = -1;
+        aeroel__rat_ptrs(&rt, &rp);
+        f.mach = cb->ml;
+        if ((s_ = aeroel__growth(ae, &f, rp.A, er, ei, &g, &tl)) != AEROEL_OK) goto done;
+        res->nsolves++;
+        s_ = 1;
+        for (k = 0; k < ns; k++)          /* A's copy of the tracked root */
+            if (hypot(er[k] - cb->ll[0], fabs(ei[k]) - cb->ll[1]) < d) {
+                d = hypot(er[k] - cb->ll[0], fabs(ei[k]) - cb->ll[1]);
+                kc = k;
+            }
+        sc = hypot(cb->ll[0], cb->ll[1]) + cb->size;
+        if (!(d <= 1e-6 * sc)) goto done;
+        for (k = 0; k < ns; k++)
+            if (er[k] > tl && !(er[k] == er[kc] && fabs(ei[k]) == fabs(ei[kc]))) goto done;
+    }
+    ml = cb->ml; mu = cb->mu;
+    lu[0] = cb->lu[0]; lu[1] = cb->lu[1];
+    xu = cb->xu;
+    cplx = cb->cplx;
+    res->mach = cb->mach;
     s_ = AEROEL_OK;
     res->path |= 1;
     res->speed = res->mach * f.speed_of_sound;
@@ -5847,7 +5897,6 @@ static int aeroel__boundary_rational(aeroel_aeroelastic *ae, aeroel_flow f, cons
         else
             aeroel__set_code(res->code, res->coalescence ? "BD" : "PB");
     }
-#undef AEROEL__RAT_NEWTON
 done:
     AEROEL_FREE(w);
     aeroel_rational_free(&rt);
