@@ -5546,10 +5546,12 @@ static void aeroel__rmatvec2(int n, const double *M, const double *x, double *y)
  * eigenvalue and its last vector; then the branches are assigned to the new
  * roots by the score of aeroel__vg_step (MAC less a quarter of the step in
  * lambda relative to the branch's scale), greedily. A step is accepted when
- * that assignment is every branch's own root, no two roots coincide (1e-6)
- * and each MAC is >= 0.5; otherwise it is halved, down to 1/16, where the
- * MAC bound is dropped. Returns 1 to decline (the caller then uses
- * aeroel__coalescence). */
+ * that assignment is every branch's own root, no two roots coincide (1e-6),
+ * each MAC is >= 0.5 and each root lies no farther from its prediction than
+ * the predicted step (at least 5 % of the branch's scale: Newton can land
+ * on another root, e.g. a real one, that the correlation alone accepts);
+ * otherwise it is halved, down to 1/16, where the MAC bound is dropped.
+ * Returns 1 to decline (the caller then uses aeroel__coalescence). */
 #define AEROEL__COAL_HALVINGS 4
 /* Newton's tolerance in the tracking: quadratic convergence leaves ~1e-14
  * relative after a correction of 1e-7 */
@@ -5560,23 +5562,42 @@ typedef struct aeroel__ctrack {
     aeroel_flow f;
     aeroel_modes md;
     int nm, nd, nfac;
-    double m, mprev;                /* current and previous Mach numbers */
-    double *lam, *lamp, *x, *nl, *nx, *Mx, sc[36];
+    double m, mprev, mprev2;        /* current and previous Mach numbers */
+    double *lam, *lamp, *lamp2, *x, *nl, *nx, *Mx, sc[36];
 } aeroel__ctrack;
 
-static int aeroel__ctrack_step(aeroel__ctrack *c, double mb, int depth)
+/* one continuation step to mb (accurate: a recorded point, Newton to
+ * AEROEL__TRACK_RTOL; else to 1e-3, which leaves ~1e-6 for the prediction
+ * and the correlation). The prediction extrapolates the last three points
+ * (quadratic), or two; a step more than twice the last is split. */
+static int aeroel__ctrack_step(aeroel__ctrack *c, double mb, int depth, int accurate)
 {
     int nm = c->nm, nd = c->nd, k, j, s_, ok = 1;
-    double t = c->mprev < c->m ? (mb - c->m) / (c->m - c->mprev) : 0.0;
+    double h0 = c->m - c->mprev, h1 = c->mprev - c->mprev2, u = mb - c->m;
+    /* Lagrange weights on (m, mprev, mprev2) at mb */
+    double a0 = 1.0, a1 = 0.0, a2 = 0.0;
+    if (h0 > 0.0 && h1 > 0.0) {
+        double d0 = mb - c->mprev, d2 = mb - c->mprev2;
+        a0 = d0 * d2 / (h0 * (h0 + h1));
+        a1 = -u * d2 / (h0 * h1);
+        a2 = u * d0 / ((h0 + h1) * h1);
+    } else if (h0 > 0.0) {
+        a0 = 1.0 + u / h0; a1 = -u / h0;
+    }
+    if (h0 > 0.0 && u > 2.0000001 * h0) {  /* steps grow at most twofold: extrapolation stays sane */
+        if ((s_ = aeroel__ctrack_step(c, c->m + 2.0 * h0, depth, 0)) != AEROEL_OK) return s_;
+        return aeroel__ctrack_step(c, mb, depth, accurate);
+    }
     c->f.mach = mb;
     if ((s_ = aeroel_rational_form(c->rt, c->ae, &c->f)) != AEROEL_OK) return s_;
     for (k = 0; k < nm && ok; k++) {
         double *l = c->nl + 2 * k;
         aeroel_rational_info inf;
-        l[0] = c->lam[2 * k] + t * (c->lam[2 * k] - c->lamp[2 * k]);
-        l[1] = c->lam[2 * k + 1] + t * (c->lam[2 * k + 1] - c->lamp[2 * k + 1]);
+        l[0] = a0 * c->lam[2 * k] + a1 * c->lamp[2 * k] + a2 * c->lamp2[2 * k];
+        l[1] = a0 * c->lam[2 * k + 1] + a1 * c->lamp[2 * k + 1] + a2 * c->lamp2[2 * k + 1];
         memcpy(c->nx + (size_t)2 * nd * k, c->x + (size_t)2 * nd * k, sizeof(double) * 2 * nd);
-        s_ = aeroel__rat_newton(c->rt, l, AEROEL__TRACK_RTOL, c->nx + (size_t)2 * nd * k, NULL, &inf, 0);
+        s_ = aeroel__rat_newton(c->rt, l, accurate ? AEROEL__TRACK_RTOL : 1e-3, c->nx + (size_t)2 * nd * k, NULL,
+                                &inf, 0);
         c->nfac += inf.factorizations;
         if (s_ == AEROEL_ERR_NOCONV) ok = 0;
         else if (s_ != AEROEL_OK) return s_;
@@ -5601,6 +5622,13 @@ static int aeroel__ctrack_step(aeroel__ctrack *c, double mb, int depth)
             if (j == k && depth < AEROEL__COAL_HALVINGS && q < 0.5) ok = 0;
         }
     }
+    for (k = 0; k < nm && ok; k++) {      /* no farther from the prediction than the step */
+        double *l = c->nl + 2 * k, lr = c->lam[2 * k], li = c->lam[2 * k + 1];
+        double pr = a0 * lr + a1 * c->lamp[2 * k] + a2 * c->lamp2[2 * k];
+        double pi = a0 * li + a1 * c->lamp[2 * k + 1] + a2 * c->lamp2[2 * k + 1];
+        double step = hypot(pr - lr, pi - li), fl = 0.05 * (hypot(lr, li) + c->md.omega[k]);
+        if (!(hypot(l[0] - pr, l[1] - pi) <= (step > fl ? step : fl))) ok = 0;
+    }
     if (ok) {                             /* greedy assignment: the identity? */
         int asg[6], used[6], n;
         for (k = 0; k < nm; k++) asg[k] = used[k] = -1;
@@ -5620,10 +5648,12 @@ static int aeroel__ctrack_step(aeroel__ctrack *c, double mb, int depth)
     if (!ok) {
         double m0 = c->m;
         if (depth >= AEROEL__COAL_HALVINGS) return 1;
-        if ((s_ = aeroel__ctrack_step(c, 0.5 * (m0 + mb), depth + 1)) != AEROEL_OK) return s_;
-        return aeroel__ctrack_step(c, mb, depth + 1);
+        if ((s_ = aeroel__ctrack_step(c, 0.5 * (m0 + mb), depth + 1, 0)) != AEROEL_OK) return s_;
+        return aeroel__ctrack_step(c, mb, depth + 1, accurate);
     }
+    memcpy(c->lamp2, c->lamp, sizeof(double) * 2 * nm);
     memcpy(c->lamp, c->lam, sizeof(double) * 2 * nm);
+    c->mprev2 = c->mprev;
     memcpy(c->lam, c->nl, sizeof(double) * 2 * nm);
     memcpy(c->x, c->nx, sizeof(double) * 2 * (size_t)nd * nm);
     c->mprev = c->m;
@@ -5641,10 +5671,10 @@ static int aeroel__coal_rational(aeroel_aeroelastic *ae, aeroel_rational *rt, ae
     res->gap_start = res->gap_onset = INFINITY;
     if (!(m1 > m0)) return AEROEL_OK;
     if ((s_ = aeroel_modes_compute(ae->st, &c.md)) != AEROEL_OK) return s_;
-    mem = (double *)AEROEL_MALLOC(sizeof(double) * (6 * (size_t)nm + 8 * (size_t)nd * nm));
+    mem = (double *)AEROEL_MALLOC(sizeof(double) * (8 * (size_t)nm + 8 * (size_t)nd * nm));
     if (!mem) { aeroel_modes_free(&c.md); return AEROEL_ERR_NOMEM; }
     c.ae = ae; c.rt = rt; c.f = f; c.nm = nm; c.nd = nd; c.nfac = 0;
-    c.lam = mem; c.lamp = c.lam + 2 * nm; c.nl = c.lamp + 2 * nm;
+    c.lam = mem; c.lamp = c.lam + 2 * nm; c.lamp2 = c.lamp + 2 * nm; c.nl = c.lamp2 + 2 * nm;
     c.x = c.nl + 2 * nm; c.nx = c.x + (size_t)2 * nd * nm; c.Mx = c.nx + (size_t)2 * nd * nm;
     /* the start near zero airspeed */
     mcur = m0 > AEROEL__VG_START ? AEROEL__VG_START : m0;
@@ -5669,14 +5699,16 @@ static int aeroel__coal_rational(aeroel_aeroelastic *ae, aeroel_rational *rt, ae
     }
     if (s_ != AEROEL_OK) goto done;
     memcpy(c.lamp, c.lam, sizeof(double) * 2 * nm);
-    c.m = c.mprev = mcur;
+    memcpy(c.lamp2, c.lam, sizeof(double) * 2 * nm);
+    c.m = c.mprev = c.mprev2 = mcur;
     for (u = 0; u < AEROEL__COAL_PATH && s_ == AEROEL_OK; u++) {
         double mu = m0 + (m1 - m0) * u / (AEROEL__COAL_PATH - 1.0);
         double h = u == 0 ? AEROEL__VG_LEAD : 1.0, gap = fabs(mu - mcur);
         int nsub = gap > h ? (int)ceil(gap / h) : 1, sub;
         if (gap > 0.0)
             for (sub = 1; sub <= nsub && s_ == AEROEL_OK; sub++)
-                s_ = aeroel__ctrack_step(&c, sub == nsub ? mu : mcur + (mu - mcur) * sub / nsub, 0);
+                s_ = aeroel__ctrack_step(&c, sub == nsub ? mu : mcur + (mu - mcur) * sub / nsub, 0,
+                                         sub == nsub && (u == 0 || u == AEROEL__COAL_PATH - 1));
         if (s_ != AEROEL_OK) break;
         for (k = 0; k < nm; k++) {
             if (u == 0) st_om[k] = c.lam[2 * k + 1];
@@ -5782,7 +5814,7 @@ static int aeroel__boundary_rational(aeroel_aeroelastic *ae, aeroel_flow f, cons
     aeroel_rational rt;
     aeroel_rational_info inf;
     aeroel__cross cr[4], *cb = NULL;
-    double *w, *xt, *Mx, lu[2], wtol, V[6 * AEROEL_MAX_FUNCS], *xu;
+    double *w, *xt, *Mx, *x0, lu[2], wtol, V[6 * AEROEL_MAX_FUNCS], *xu;
     int nd = ae->ndof, ns = ae->nstate, cand[4], nc = 0, i, j, s_, cplx;
     for (i = 0; i < ns; i++)
         if (wr[i] > tol && wi[i] >= 0.0) {
@@ -5791,11 +5823,11 @@ static int aeroel__boundary_rational(aeroel_aeroelastic *ae, aeroel_flow f, cons
         }
     if (nc == 0) return 1;
     if ((s_ = aeroel_rational_init(&rt, ae)) != AEROEL_OK) return s_;
-    /* xt, Mx, then xl, xu of each candidate (2 nd each), then A's spectrum */
-    w = (double *)AEROEL_MALLOC(sizeof(double) * (20 * (size_t)nd + 2 * (size_t)ns));
+    /* xt, Mx, then xl, xu of each candidate (2 nd each), x0, then A's spectrum */
+    w = (double *)AEROEL_MALLOC(sizeof(double) * (22 * (size_t)nd + 2 * (size_t)ns));
     if (!w) { aeroel_rational_free(&rt); return AEROEL_ERR_NOMEM; }
-    memset(w, 0, sizeof(double) * 20 * (size_t)nd);
-    xt = w; Mx = xt + 2 * nd;
+    memset(w, 0, sizeof(double) * 22 * (size_t)nd);
+    xt = w; Mx = xt + 2 * nd; x0 = w + 20 * (size_t)nd;
     wtol = sr->tol < 1e-8 ? sr->tol : 1e-8;
     for (j = 0; j < nc; j++) {
         aeroel__cross *c = cr + j;
@@ -5818,20 +5850,49 @@ static int aeroel__boundary_rational(aeroel_aeroelastic *ae, aeroel_flow f, cons
         c->gu = c->lu[0];
         c->mach = mu;
         if (ml < mu) {
-            i = aeroel__nearest(ns, lr, li, wr[ic], wi[ic]);
-            c->ll[0] = lr[i]; c->ll[1] = li[i];
-            f.mach = ml;
-            if ((s_ = aeroel_rational_form(&rt, ae, &f)) != AEROEL_OK) goto done;
-            s_ = aeroel__rat_newton(&rt, c->ll, 1e-10, c->xl, NULL, &inf, 0);
-            res->nrational += inf.factorizations;
-            if (s_ != AEROEL_OK) { if (s_ == AEROEL_ERR_NOCONV) s_ = 1; goto done; }
+            /* its root at ml: the nearest, else the next two nearest, until
+               the crossing is continuous (the ends' roots within 1e-4 of
+               their size: a bracket of 1e-8 moves a root by ~1e-6 of it) */
+            aeroel__cross c0 = *c;
+            double used[3][2];
+            int att, ok = 0;
+            memcpy(x0, c->xu, sizeof(double) * 2 * nd);
+            for (att = 0; att < 3 && !ok; att++) {
+                double best = INFINITY;
+                int k, q;
+                i = -1;
+                for (k = 0; k < ns; k++) {
+                    double d;
+                    if (li[k] < 0.0) continue;
+                    for (q = 0; q < att; q++) if (lr[k] == used[q][0] && li[k] == used[q][1]) break;
+                    if (q < att) continue;
+                    d = hypot(lr[k] - wr[ic], li[k] - wi[ic]);
+                    if (d < best) { best = d; i = k; }
+                }
+                if (i < 0) break;
+                used[att][0] = lr[i]; used[att][1] = li[i];
+                *c = c0;
+                memcpy(c->xu, x0, sizeof(double) * 2 * nd);
+                c->ll[0] = lr[i]; c->ll[1] = li[i];
+                memset(c->xl, 0, sizeof(double) * 2 * nd);
+                f.mach = ml;
+                if ((s_ = aeroel_rational_form(&rt, ae, &f)) != AEROEL_OK) goto done;
+                s_ = aeroel__rat_newton(&rt, c->ll, 1e-10, c->xl, NULL, &inf, 0);
+                res->nrational += inf.factorizations;
+                if (s_ == AEROEL_ERR_NOCONV) continue;
+                if (s_ != AEROEL_OK) goto done;
+                aeroel__rmatvec2(nd, ae->st->M, c->xu, Mx);
+                if (!(hypot(c->ll[0] - lr[i], c->ll[1] - li[i]) <= 1e-6 * hypot(lr[i], li[i]) + 1e-300) ||
+                    (c->ll[1] != 0.0) != c->cplx || !(c->ll[0] <= 0.0) ||
+                    aeroel__cmac(nd, ae->st->M, c->xl, c->xu, Mx) < 0.5)
+                    continue;
+                c->gl = c->ll[0];
+                if ((s_ = aeroel__rat_cross(ae, &rt, f, wtol, c, xt, Mx, res)) < 0) goto done;
+                ok = s_ == AEROEL_OK &&
+                     hypot(c->lu[0] - c->ll[0], c->lu[1] - c->ll[1]) <= 1e-4 * (hypot(c->lu[0], c->lu[1]) + c->size);
+            }
             s_ = 1;
-            aeroel__rmatvec2(nd, ae->st->M, c->xu, Mx);
-            if (!(hypot(c->ll[0] - lr[i], c->ll[1] - li[i]) <= 1e-6 * hypot(lr[i], li[i]) + 1e-300) ||
-                (c->ll[1] != 0.0) != c->cplx || !(c->ll[0] <= 0.0) || aeroel__cmac(nd, ae->st->M, c->xl, c->xu, Mx) < 0.5)
-                goto done;
-            c->gl = c->ll[0];
-            if ((s_ = aeroel__rat_cross(ae, &rt, f, wtol, c, xt, Mx, res)) != AEROEL_OK) goto done;
+            if (!ok) goto done;
         }
         if (!cb || c->mach < cb->mach) cb = c;
     }
@@ -5839,7 +5900,7 @@ static int aeroel__boundary_rational(aeroel_aeroelastic *ae, aeroel_flow f, cons
     if (ml < mu) {
         /* the whole spectrum at the stable end: nothing else unstable there */
         aeroel__ratp rp;
-        double g, tl, *er = w + 20 * (size_t)nd, *ei = er + ns, d = INFINITY, sc;
+        double g, tl, *er = w + 22 * (size_t)nd, *ei = er + ns, d = INFINITY, sc;
         int k, kc = -1;
         aeroel__rat_ptrs(&rt, &rp);
         f.mach = cb->ml;
