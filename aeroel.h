@@ -709,10 +709,11 @@ typedef struct aeroel_instability {
                                    "PB"/"PT" (without); divergence: "DT" driven
                                    by the twist, "DB" by the bending slope
                                    through sweep; "-" none */
-    int nsolves;                /* eigenvalue solves of the boundary search
-                                   (the last one with eigenvectors) */
+    int nsolves;                /* eigenvalue solves of A in the boundary
+                                   search (on the full path the last one with
+                                   eigenvectors) */
     int nclassify;              /* eigen-decompositions of the coalescence
-                                   tracking (0 when skipped) */
+                                   tracking (0 when skipped or tracked on T) */
     int at_start;               /* 1: already unstable at mach_from, the
                                    lowest Mach number searched: the answer
                                    is "unstable from the start", not a
@@ -5033,7 +5034,9 @@ static int aeroel__boundary_rational(aeroel_aeroelastic *ae, aeroel_flow f, cons
                                      const double *wr, const double *wi, double tol, aeroel_instability *res);
 
 /* The boundary search: a coarse sweep brackets the first Mach number at
- * which an eigenvalue has a positive real part; the crossing is then refined
+ * which an eigenvalue has a positive real part; by default the crossing and
+ * the coalescence tracking then run on T (aeroel__boundary_rational). The
+ * full path, by request or where that declines: the crossing is refined
  * on the real part of that eigenvalue, followed from step to step by
  * proximity (smooth in M, so the Illinois variant of false position
  * converges superlinearly), with bisection whenever two steps have not
