@@ -10,8 +10,9 @@
  *    finite-state loads or of the discretisation.
  *    Every state-space search is run on T (the default) and with the full
  *    eigen-decompositions: the same type and code, M within 1e-6, or the
- *    full path later by its threshold (Re lambda > 1e-13 rho(A); slow
- *    crossings at rho -> 0), with A's eigenvalues at T's crossing below it.
+ *    full path later (its threshold Re lambda > 1e-13 rho(A) on slow
+ *    crossings at rho -> 0; its interpolation on a few divergence
+ *    crossings) with A stable to that threshold 1e-7 below T's crossing.
  * 2. Sea level: an instability, where there is one, is one of the six lowest
  *    branches and resolved (aeroel_instability.branch, .resolved), and its
  *    Mach number changes by less than 1 % from n = 12 to 16.
@@ -115,14 +116,16 @@ static int search(int id, double sweep, int model, int n, double rho, int pk, ae
         s = aeroel_stability(&w.ae, rho, SOS, &o, &re);
         if (s == AEROEL_OK && re.type == r->type && r->type != AEROEL_STABLE && !r->at_start &&
             fabs(re.mach - r->mach) > 1e-6 && re.mach > r->mach) {
-            /* the full path counts Re lambda > 1e-13 rho(A) as unstable: where
-               the root crosses slowly (rho -> 0) it answers late, at that
-               threshold. Then T's crossing must be a true zero: every
-               eigenvalue of A there at most that threshold */
+            /* the full path answers later: where the root crosses slowly
+               (rho -> 0) at its threshold Re lambda > 1e-13 rho(A), and on
+               a few divergence crossings by its interpolation (Table 5
+               theta 45, sweep -10, n 12: 6.4e-5 late, its root at +0.0024
+               there). Then A must be stable to that threshold 1e-7 below
+               T's crossing: nothing crossed before it */
             int ns = w.ae.nstate, i;
             double *A = (double *)malloc(sizeof(double) * ((size_t)ns * ns + 2 * (size_t)ns)), g = -INFINITY, rad = 0.0;
             aeroel_flow f;
-            f.density = rho; f.speed_of_sound = SOS; f.mach = r->mach;
+            f.density = rho; f.speed_of_sound = SOS; f.mach = r->mach - 1e-7;
             if (A && aeroel_state_matrix(&w.ae, &f, A, ns) == AEROEL_OK &&
                 aeroel_eigvals(ns, A, ns, A + (size_t)ns * ns, A + (size_t)ns * ns + ns) == AEROEL_OK) {
                 for (i = 0; i < ns; i++) {
@@ -270,8 +273,8 @@ int main(int argc, char **argv)
            "(largest |dM| against p-k %.4f)\n", nstable, nphys, worst_dm);
     printf("   sea level: %d cases, largest change of M from n = 12 to 16: %.3f %%\n", nsea, 100.0 * worst_sea);
     printf("   search on T against the full eigen-decompositions: %d searches, %d refined on T, "
-           "largest |dM| %.2g; %d where the full path answers late by its threshold (by up to %.2g; "
-           "A stable to it at T's crossing)\n", npath, nfast, worst_path, nbiased, worst_bias);
+           "largest |dM| %.2g; %d where the full path answers later (by up to %.2g; "
+           "A stable to its threshold 1e-7 below T's crossing)\n", npath, nfast, worst_path, nbiased, worst_bias);
     printf("%d passed, %d failed\n", passed, failed);
     return failed ? 1 : 0;
 }
