@@ -453,7 +453,7 @@ static void test_search_paths(void)
               rn.branch == ro.branch && rn.resolved == ro.resolved && rn.coalescence == ro.coalescence,
               "%s: type %d/%d, code %s/%s, branch %d/%d", wing_files[iw], rn.type, ro.type, rn.code, ro.code,
               rn.branch, ro.branch);
-        if (rn.type == AEROEL_STABLE) continue;
+        if (rn.type == AEROEL_STABLE) { rwing_close(&w); continue; }
         if (fabs(rn.mach - ro.mach) > worst_m) worst_m = fabs(rn.mach - ro.mach);
         if (fabs(rn.frequency - ro.frequency) > worst_f * (ro.frequency + 1.0))
             worst_f = fabs(rn.frequency - ro.frequency) / (ro.frequency + 1.0);
