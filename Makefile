@@ -3,7 +3,7 @@ CC      ?= cc
 CFLAGS  ?= -std=c99 -O2 -Wall -Wextra -pedantic
 LDLIBS  = -lm
 B       = build
-TESTS   = tests/run.c tests/test_structure.c tests/test_exact.c tests/test_eig.c tests/test_possio.c tests/test_indicial.c tests/test_aero.c tests/test_paper.c tests/test_response.c tests/test_alloc.c tests/test_errors.c
+TESTS   = tests/run.c tests/test_structure.c tests/test_exact.c tests/test_eig.c tests/test_possio.c tests/test_indicial.c tests/test_aero.c tests/test_paper.c tests/test_response.c tests/test_alloc.c tests/test_errors.c tests/test_rational.c
 EXAMPLES = $(B)/structure $(B)/embed $(B)/parallel-serial $(B)/response $(B)/aeroel $(B)/tn2121 $(B)/aeroel-plots
 CLI_DEPS = aeroel.h examples/aeroel_cli.h
 FIGS    = fig3 fig5 fig6 fig13 fig14 fig15 loads
@@ -52,7 +52,7 @@ $(B)/aeroel-plots: examples/plots.c $(CLI_DEPS) $(IMPL) | $(B)
 	$(CC) $(CFLAGS) $(SEP) -I. examples/plots.c $(IMPL) -o $@ $(LDLIBS)
 
 # one object per test file, so that make -j compiles them side by side
-$(B)/obj/%.o: tests/%.c tests/test.h tests/theodorsen.h tests/indicial_fit.h aeroel.h | $(B)/obj
+$(B)/obj/%.o: tests/%.c tests/test.h tests/theodorsen.h tests/indicial_fit.h aeroel.h examples/aeroel_cli.h | $(B)/obj
 	$(CC) $(CFLAGS) $(SEP) -I. -c $< -o $@
 
 $(B)/tests: $(TEST_OBJS) $(IMPL)

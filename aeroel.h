@@ -663,6 +663,80 @@ AEROEL_DEF int aeroel_state_matrix(aeroel_aeroelastic *ae, const aeroel_flow *fl
                                    double *A, int lda);
 
 /* ==========================================================================
+ *  6b. THE STRUCTURAL-SIZE RATIONAL EIGENPROBLEM
+ * ========================================================================== */
+/* Eliminating the velocities and the lag states from A X = lambda X, with
+ * A = [0 I 0; RK RC RE; FK FC D] (RK = -M^-1 K, RC = -M^-1 C, RE = M^-1 E of
+ * Eq. 59-62; FK, FC, D the lag rows): w = (lambda I - D)^-1 (FK + lambda FC) q,
+ * so every eigenvalue of A that is not an eigenvalue of D solves the n x n
+ * (n = ndof) problem
+ *   T(lambda) q = [RK + lambda RC - lambda^2 I
+ *                  + sum_g (HK_g + lambda HC_g) / (lambda - d_g)] q = 0.
+ * The d_g are the distinct lag poles: -U_n b_i / b for an exponential term,
+ * and for an oscillating pair (the 2 x 2 block r [-b, w; -w, -b] of D,
+ * r = U_n / b) the complex pair d = r (-b + i w), conj d. A pole is stored
+ * once, with Im d_g >= 0; one with Im d_g > 0 stands for the conjugate pair,
+ * the conjugate pole carrying the conjugate matrices conj(HK_g), conj(HC_g),
+ * so that T is real on the real axis. Complex numbers are interleaved
+ * (re, im); matrices are row-major n x n. The object owns its memory (one
+ * allocation in aeroel_rational_init; nothing allocates afterwards) and is
+ * scratch for aeroel_rational_newton: one object per thread. */
+typedef struct aeroel_rational {
+    int ndof;                   /* n */
+    int npole;                  /* distinct poles after aeroel_rational_form */
+    int maxpole;                /* capacity (nlag) */
+    int formed;                 /* 1 after a successful aeroel_rational_form */
+    aeroel_flow flow;           /* the flow it was formed at */
+    double *RK, *RC;            /* n x n, real */
+    double *pole;               /* npole complex d_g, Im >= 0 */
+    double *HK, *HC;            /* npole complex n x n matrices, HK + 2 n^2 g */
+    double *mem;                /* everything, and scratch */
+    int *piv;
+    int nstate;
+} aeroel_rational;
+
+/* Memory for the problems of ae's structure and model (ae must outlive rt). */
+AEROEL_DEF int aeroel_rational_init(aeroel_rational *rt, const aeroel_aeroelastic *ae);
+AEROEL_DEF void aeroel_rational_free(aeroel_rational *rt);
+
+/* RK, RC, d_g, HK_g, HC_g at a flow condition, read from aeroel_state_matrix
+ * (the same numbers, so T's eigenvalues are A's). Uses ae's scratch. */
+AEROEL_DEF int aeroel_rational_form(aeroel_rational *rt, aeroel_aeroelastic *ae,
+                                    const aeroel_flow *flow);
+
+/* T(lambda) and dT/dlambda (complex n x n each, interleaved; either may be
+ * NULL) at lambda = lambda[0] + i lambda[1], not at a pole. */
+AEROEL_DEF int aeroel_rational_eval(const aeroel_rational *rt, const double lambda[2], double *T,
+                                    double *dT);
+
+typedef struct aeroel_rational_info {
+    int factorizations;         /* LU factorizations of T */
+    double correction;          /* |last Newton correction of lambda| */
+    double backward_error;      /* ||T(lambda) x|| / (theta ||x||), theta =
+                                   ||RK|| + |lambda| ||RC|| + |lambda|^2 sqrt(n)
+                                   + sum_g (||HK_g|| + |lambda| ||HC_g||) /
+                                   |lambda - d_g| (Frobenius norms; both poles
+                                   of a pair) */
+} aeroel_rational_info;
+
+/* Refines an eigenpair of T by Newton's method (nonlinear inverse iteration:
+ * y = T(lambda)^-1 T'(lambda) x, lambda <- lambda - u^H x / u^H y, x <- y / u^H y,
+ * u the start vector; quadratic for a simple eigenvalue). lambda[2]: the
+ * start, out the eigenvalue. rtol: stop when the correction is below
+ * rtol max(|lambda|, omega_0) (omega_0 = 1e-3 sqrt(min_i |RK_ii|), a floor
+ * for lambda near 0), or when round-off stops the corrections from
+ * shrinking below 1e-8 of that; 0 gives 1e-12. x (n complex): the start
+ * vector (all zeros: one inverse-iteration step on a fixed vector picks it),
+ * out the right eigenvector, unit 2-norm, largest component real positive.
+ * y (may be NULL): the left eigenvector y^H T(lambda) = 0, scaled so that
+ * y^H T'(lambda) x = 1, whence d lambda / dp = -y^H (dT/dp) x for any
+ * parameter p. With y or info, one more factorization at the converged
+ * lambda refines x and gives y and the backward error. AEROEL_ERR_NOCONV
+ * after 50 corrections. */
+AEROEL_DEF int aeroel_rational_newton(aeroel_rational *rt, double lambda[2], double rtol, double *x,
+                                      double *y, aeroel_rational_info *info);
+
+/* ==========================================================================
  *  7. LINEAR ALGEBRA
  * ========================================================================== */
 /* Eigenvalues of a real n x n matrix (row-major, leading dimension lda >= n),
@@ -707,7 +781,14 @@ typedef struct aeroel_search {
                                    11 eigen-decompositions of the tracking,
                                    e.g. inside an optimiser); the code then
                                    reads PB / PT */
+    int method;                 /* AEROEL_SEARCH_RATIONAL (0, default): the
+                                   crossing refined and the coalescence tracked
+                                   on the rational eigenproblem T (section 6b),
+                                   falling back to the full eigen-decompositions
+                                   where that fails; AEROEL_SEARCH_EIG: the
+                                   full eigen-decompositions only */
 } aeroel_search;
+enum { AEROEL_SEARCH_RATIONAL = 0, AEROEL_SEARCH_EIG = 1 };
 
 typedef struct aeroel_instability {
     int type;                   /* AEROEL_STABLE (none in range), _FLUTTER, _DIVERGENCE */
@@ -726,10 +807,11 @@ typedef struct aeroel_instability {
                                    "PB"/"PT" (without); divergence: "DT" driven
                                    by the twist, "DB" by the bending slope
                                    through sweep; "-" none */
-    int nsolves;                /* eigenvalue solves of the boundary search
-                                   (the last one with eigenvectors) */
+    int nsolves;                /* eigenvalue solves of A in the boundary
+                                   search (on the full path the last one with
+                                   eigenvectors) */
     int nclassify;              /* eigen-decompositions of the coalescence
-                                   tracking (0 when skipped) */
+                                   tracking (0 when skipped or tracked on T) */
     int at_start;               /* 1: already unstable at mach_from, the
                                    lowest Mach number searched: the answer
                                    is "unstable from the start", not a
@@ -746,6 +828,12 @@ typedef struct aeroel_instability {
                                    field represent well; 0: the instability
                                    is of a mode the basis does not resolve,
                                    not a converged result (raise n) */
+    int path;                   /* what found it: bit 0 (1) the crossing was
+                                   refined on T, to Re lambda = 0 within
+                                   |dM| <= min(tol, 1e-8); bit 1 (2) the
+                                   coalescence was tracked on T; 0: the full
+                                   eigen-decompositions did both */
+    int nrational;              /* LU factorizations of T (section 6b) */
 } aeroel_instability;
 
 AEROEL_DEF aeroel_search aeroel_search_default(void);
@@ -3456,6 +3544,568 @@ AEROEL_DEF int aeroel_state_matrix(aeroel_aeroelastic *ae, const aeroel_flow *fl
 }
 
 /* ========================================================================== */
+/*  6b. THE STRUCTURAL-SIZE RATIONAL EIGENPROBLEM                               */
+/* ========================================================================== */
+/* Layout of rt->mem (n = ndof, P = maxpole, N = nstate):
+ *   RK, RC (n^2 each), pole (2P), HK, HC (2 n^2 P each),
+ *   Nr, Ni (n^2 P each): N_g = HK_g + d_g HC_g, the residue of T at d_g, from
+ *     (HK + lambda HC) / (lambda - d) = HC + (HK + d HC) / (lambda - d);
+ *     T'(lambda) = RC - 2 lambda I - sum_g N_g / (lambda - d_g)^2;
+ *   T0 (n^2) = RK + sum_g HC_g (both poles of a pair: 2 Re HC_g), T at infinity
+ *     less the polynomial part, kept for reference;
+ *   norms (2P + 3): ||HK_g||, ||HC_g||, ||RK||, ||RC||, omega_0;
+ *   A (N^2), then Newton scratch: T, F = T', LU (2 n^2 each), 6 vectors (2n). */
+typedef struct aeroel__ratp {
+    double *T0, *Nr, *Ni, *nrm, *A, *T, *F, *LU, *v0, *v1, *v2, *v3, *v4, *v5;
+} aeroel__ratp;
+
+static void aeroel__rat_ptrs(const aeroel_rational *rt, aeroel__ratp *p)
+{
+    size_t n2 = (size_t)rt->ndof * rt->ndof, P = (size_t)rt->maxpole, n = (size_t)rt->ndof;
+    p->Nr = rt->HC + 2 * n2 * P;
+    p->Ni = p->Nr + n2 * P;
+    p->T0 = p->Ni + n2 * P;
+    p->nrm = p->T0 + n2;
+    p->A = p->nrm + 2 * P + 3;
+    p->T = p->A + (size_t)rt->nstate * rt->nstate;
+    p->F = p->T + 2 * n2;
+    p->LU = p->F + 2 * n2;
+    p->v0 = p->LU + 2 * n2;
+    p->v1 = p->v0 + 2 * n; p->v2 = p->v1 + 2 * n; p->v3 = p->v2 + 2 * n;
+    p->v4 = p->v3 + 2 * n; p->v5 = p->v4 + 2 * n;
+}
+
+AEROEL_DEF void aeroel_rational_free(aeroel_rational *rt)
+{
+    if (!rt) return;
+    if (rt->mem) AEROEL_FREE(rt->mem);
+    memset(rt, 0, sizeof *rt);
+}
+
+AEROEL_DEF int aeroel_rational_init(aeroel_rational *rt, const aeroel_aeroelastic *ae)
+{
+    size_t n, n2, P, nd_, ns;
+    if (!rt) return AEROEL_ERR_NULL;
+    memset(rt, 0, sizeof *rt);
+    if (!ae || !ae->mem || !ae->st) return AEROEL_ERR_NULL;
+    n = (size_t)ae->ndof; n2 = n * n; ns = (size_t)ae->nstate;
+    P = ae->nlag > 0 ? (size_t)ae->nlag : 1;
+    if (n < 1 || ae->nstate < 2 * ae->ndof) return AEROEL_ERR_SIZE;
+    nd_ = 2 * n2 + 2 * P + 4 * n2 * P + 2 * n2 * P + n2 + 2 * P + 3 + ns * ns + 6 * n2 + 12 * n;
+    rt->mem = (double *)AEROEL_MALLOC(sizeof(double) * nd_ + sizeof(int) * n);
+    if (!rt->mem) return AEROEL_ERR_NOMEM;
+    memset(rt->mem, 0, sizeof(double) * nd_);
+    rt->piv = (int *)(rt->mem + nd_);
+    rt->ndof = ae->ndof;
+    rt->nstate = ae->nstate;
+    rt->maxpole = (int)P;
+    rt->RK = rt->mem;
+    rt->RC = rt->RK + n2;
+    rt->pole = rt->RC + n2;
+    rt->HK = rt->pole + 2 * P;
+    rt->HC = rt->HK + 2 * n2 * P;
+    return AEROEL_OK;
+}
+
+/* H (complex n x n, part 0 re or 1 im) += c RE[:, s] F[r, :], for the K and
+ * C halves of lag row r of A at once (HK and HC); rows of zeros skipped */
+static void aeroel__rat_outer(int nd, const double *A, int lda, int s, int r, double c, double *HK,
+                              double *HC, int part)
+{
+    const double *fr = A + (size_t)r * lda;
+    int i, j, any = 0;
+    for (j = 0; j < 2 * nd && !any; j++) any = fr[j] != 0.0;
+    if (!any) return;
+    for (i = 0; i < nd; i++) {
+        double e = c * A[(size_t)(nd + i) * lda + s];
+        double *hk = HK + 2 * (size_t)i * nd + part, *hc = HC + 2 * (size_t)i * nd + part;
+        if (e == 0.0) continue;
+        for (j = 0; j < nd; j++) {
+            hk[2 * j] += e * fr[j];
+            hc[2 * j] += e * fr[nd + j];
+        }
+    }
+}
+
+static double aeroel__frob(size_t m, const double *a, size_t stride)
+{
+    double s = 0.0;
+    size_t i;
+    for (i = 0; i < m; i++) s += a[i * stride] * a[i * stride];
+    return sqrt(s);
+}
+
+/* The lag states of A (aeroel_state_matrix) are (input g, term k, Legendre
+ * m) at index 2 n + (g nlag + k) nleg + m; the term k of a pair is the cosine
+ * state, whose row has the sine partner (k + 1, column + nleg) at +r w. For
+ * a pair, with f = FK + lambda FC, mu = lambda - Re d, omega = Im d:
+ *   RE_c w_c + RE_s w_s = [mu (RE_c f_c + RE_s f_s) + omega (RE_c f_s - RE_s f_c)] / (mu^2 + omega^2),
+ * and mu / (mu^2 + omega^2) = (1/2) [1/(lambda - d) + 1/(lambda - conj d)],
+ * omega / (mu^2 + omega^2) = (-i/2) [1/(lambda - d) - 1/(lambda - conj d)]:
+ * the residue at d is (P - i Q) / 2, P = RE_c f_c + RE_s f_s, Q = RE_c f_s - RE_s f_c. */
+AEROEL_DEF int aeroel_rational_form(aeroel_rational *rt, aeroel_aeroelastic *ae,
+                                    const aeroel_flow *flow)
+{
+    aeroel__ratp p;
+    int nd, nl, ns, nlag, ninput, k, g, m, i, j, s_;
+    size_t n2;
+    double *A;
+    if (!ae) return AEROEL_ERR_NULL;
+    aeroel__err_clear(&ae->error);
+    AEROEL__TRY(aeroel__need_ae(ae));
+    if (!rt || !rt->mem)
+        return aeroel__fail(&ae->error, AEROEL_ERR_NULL, NULL, "rt", 0, 0.0,
+                            "not initialised (aeroel_rational_init) or already freed");
+    AEROEL__TRY(aeroel__need_ptr(&ae->error, flow, "flow"));
+    if (rt->ndof != ae->ndof || rt->nstate != ae->nstate)
+        return aeroel__fail(&ae->error, AEROEL_ERR_SIZE, NULL, "rt", 0, 0.0,
+                            "initialised for another aeroelastic object (other ndof or nstate)");
+    rt->formed = 0;
+    rt->npole = 0;
+    aeroel__rat_ptrs(rt, &p);
+    A = p.A;
+    nd = ae->ndof; nl = ae->nleg; ns = ae->nstate; nlag = ae->nlag; ninput = ae->ninput;
+    n2 = (size_t)nd * nd;
+    if ((s_ = aeroel_state_matrix(ae, flow, A, ns)) != AEROEL_OK) return s_;
+    for (i = 0; i < nd; i++)
+        for (j = 0; j < nd; j++) {
+            rt->RK[(size_t)i * nd + j] = A[(size_t)(nd + i) * ns + j];
+            rt->RC[(size_t)i * nd + j] = A[(size_t)(nd + i) * ns + nd + j];
+        }
+    memset(rt->HK, 0, sizeof(double) * 4 * n2 * rt->maxpole);
+    for (k = 0; k < nlag; k++) {
+        int c0 = 2 * nd + k * nl, pair = k + 1 < nlag && A[(size_t)c0 * ns + c0 + nl] != 0.0;
+        double dr = A[(size_t)c0 * ns + c0], di = pair ? A[(size_t)c0 * ns + c0 + nl] : 0.0;
+        double *HK, *HC;
+        if (pair && !(di > 0.0 && A[(size_t)(c0 + nl) * ns + c0] == -di &&
+                      A[(size_t)(c0 + nl) * ns + c0 + nl] == dr))
+            return AEROEL_ERR_RANGE;    /* not the block of an oscillating pair */
+        for (g = 0; g < rt->npole; g++)  /* an equal pole is merged */
+            if (rt->pole[2 * g] == dr && rt->pole[2 * g + 1] == di) break;
+        if (g == rt->npole) {
+            if (g >= rt->maxpole) return AEROEL_ERR_SIZE;
+            rt->pole[2 * g] = dr; rt->pole[2 * g + 1] = di;
+            rt->npole++;
+        }
+        HK = rt->HK + 2 * n2 * g;
+        HC = rt->HC + 2 * n2 * g;
+        for (i = 0; i < ninput; i++)
+            for (m = 0; m < nl; m++) {
+                int c = 2 * nd + (i * nlag + k) * nl + m, s = c + nl;
+                if (!pair) {
+                    aeroel__rat_outer(nd, A, ns, c, c, 1.0, HK, HC, 0);
+                    continue;
+                }
+                aeroel__rat_outer(nd, A, ns, c, c, 0.5, HK, HC, 0);     /* P / 2 */
+                aeroel__rat_outer(nd, A, ns, s, s, 0.5, HK, HC, 0);
+                aeroel__rat_outer(nd, A, ns, c, s, -0.5, HK, HC, 1);    /* -Q / 2 */
+                aeroel__rat_outer(nd, A, ns, s, c, 0.5, HK, HC, 1);
+            }
+        if (pair) k++;
+    }
+    /* residues, T0, norms */
+    memcpy(p.T0, rt->RK, sizeof(double) * n2);
+    for (g = 0; g < rt->npole; g++) {
+        const double *HK = rt->HK + 2 * n2 * g, *HC = rt->HC + 2 * n2 * g;
+        double dr = rt->pole[2 * g], di = rt->pole[2 * g + 1], w = di != 0.0 ? 2.0 : 1.0;
+        double *Nr = p.Nr + n2 * g, *Ni = p.Ni + n2 * g;
+        size_t e;
+        for (e = 0; e < n2; e++) {
+            Nr[e] = HK[2 * e] + dr * HC[2 * e] - di * HC[2 * e + 1];
+            Ni[e] = HK[2 * e + 1] + dr * HC[2 * e + 1] + di * HC[2 * e];
+            p.T0[e] += w * HC[2 * e];
+        }
+        p.nrm[2 * g] = aeroel__frob(2 * n2, HK, 1);
+        p.nrm[2 * g + 1] = aeroel__frob(2 * n2, HC, 1);
+    }
+    p.nrm[2 * rt->maxpole] = aeroel__frob(n2, rt->RK, 1);
+    p.nrm[2 * rt->maxpole + 1] = aeroel__frob(n2, rt->RC, 1);
+    {
+        double dmin = INFINITY;
+        for (i = 0; i < nd; i++) {
+            double d = fabs(rt->RK[(size_t)i * nd + i]);
+            if (d > 0.0 && d < dmin) dmin = d;
+        }
+        p.nrm[2 * rt->maxpole + 2] = dmin < INFINITY ? 1e-3 * sqrt(dmin) : 1.0;
+    }
+    for (i = 0; i < rt->npole; i++)
+        if (!aeroel__finite(p.nrm[2 * i]) || !aeroel__finite(p.nrm[2 * i + 1])) return AEROEL_ERR_NONFINITE;
+    rt->flow = *flow;
+    rt->formed = 1;
+    return AEROEL_OK;
+}
+
+/* T and F = T' at lambda (either may be NULL). T is summed as written,
+ * (HK_g + lambda HC_g) / (lambda - d_g): the folded form HC_g + N_g /
+ * (lambda - d_g) cancels HC_g where |d_g| >> |lambda| (lag roots, lambda -> 0
+ * at divergence), losing up to |d_g| / |lambda| (measured 3.6e-10 against
+ * 1e-12 on a lag root of the TN-2121 wing 9, |d| / |lambda| = 700). */
+static void aeroel__rat_eval(const aeroel_rational *rt, const aeroel__ratp *p, double lr, double li,
+                             double *T, double *F)
+{
+    int nd = rt->ndof, g, i;
+    size_t n2 = (size_t)nd * nd, e;
+    if (T)
+        for (e = 0; e < n2; e++) {
+            T[2 * e] = rt->RK[e] + lr * rt->RC[e];
+            T[2 * e + 1] = li * rt->RC[e];
+        }
+    if (F)
+        for (e = 0; e < n2; e++) { F[2 * e] = rt->RC[e]; F[2 * e + 1] = 0.0; }
+    for (i = 0; i < nd; i++) {
+        e = (size_t)i * nd + i;
+        if (T) { T[2 * e] -= lr * lr - li * li; T[2 * e + 1] -= 2.0 * lr * li; }
+        if (F) { F[2 * e] -= 2.0 * lr; F[2 * e + 1] -= 2.0 * li; }
+    }
+    for (g = 0; g < rt->npole; g++) {
+        const double *Nr = p->Nr + n2 * g, *Ni = p->Ni + n2 * g;
+        const double *HK = rt->HK + 2 * n2 * g, *HC = rt->HC + 2 * n2 * g;
+        double dr = rt->pole[2 * g], di = rt->pole[2 * g + 1];
+        /* c1 = 1 / (lambda - d), c2 = 1 / (lambda - conj d) */
+        double ar = lr - dr, ai = li - di, q = ar * ar + ai * ai;
+        double c1r = ar / q, c1i = -ai / q;
+        if (di == 0.0) {               /* real matrices */
+            double s1r = c1r * c1r - c1i * c1i, s1i = 2.0 * c1r * c1i;
+            double l1r = lr * c1r - li * c1i, l1i = lr * c1i + li * c1r;     /* lambda c1 */
+            for (e = 0; e < n2; e++) {
+                if (T) {
+                    T[2 * e] += c1r * HK[2 * e] + l1r * HC[2 * e];
+                    T[2 * e + 1] += c1i * HK[2 * e] + l1i * HC[2 * e];
+                }
+                if (F) { F[2 * e] -= s1r * Nr[e]; F[2 * e + 1] -= s1i * Nr[e]; }
+            }
+        } else {
+            /* c1 H + c2 conj H = (c1 + c2) Re H + i (c1 - c2) Im H = al Re H + be Im H */
+            double br = lr - dr, bi = li + di, q2 = br * br + bi * bi, c2r = br / q2, c2i = -bi / q2;
+            double s1r = c1r * c1r - c1i * c1i, s1i = 2.0 * c1r * c1i;
+            double s2r = c2r * c2r - c2i * c2i, s2i = 2.0 * c2r * c2i;
+            double alr = c1r + c2r, ali = c1i + c2i, ber = -(c1i - c2i), bei = c1r - c2r;
+            double lar = lr * alr - li * ali, lai = lr * ali + li * alr;       /* lambda al */
+            double lbr = lr * ber - li * bei, lbi = lr * bei + li * ber;       /* lambda be */
+            double gar = s1r + s2r, gai = s1i + s2i, der = -(s1i - s2i), dei = s1r - s2r;
+            for (e = 0; e < n2; e++) {
+                if (T) {
+                    T[2 * e] += alr * HK[2 * e] + ber * HK[2 * e + 1] + lar * HC[2 * e] + lbr * HC[2 * e + 1];
+                    T[2 * e + 1] += ali * HK[2 * e] + bei * HK[2 * e + 1] + lai * HC[2 * e] + lbi * HC[2 * e + 1];
+                }
+                if (F) {
+                    F[2 * e] -= gar * Nr[e] + der * Ni[e];
+                    F[2 * e + 1] -= gai * Nr[e] + dei * Ni[e];
+                }
+            }
+        }
+    }
+}
+
+AEROEL_DEF int aeroel_rational_eval(const aeroel_rational *rt, const double lambda[2], double *T,
+                                    double *dT)
+{
+    aeroel__ratp p;
+    int g;
+    if (!rt || !lambda || !rt->mem) return AEROEL_ERR_NULL;
+    if (!rt->formed) return AEROEL_ERR_VALUE;
+    if (!aeroel__finite(lambda[0]) || !aeroel__finite(lambda[1])) return AEROEL_ERR_NONFINITE;
+    for (g = 0; g < rt->npole; g++)
+        if (lambda[0] == rt->pole[2 * g] && fabs(lambda[1]) == rt->pole[2 * g + 1]) return AEROEL_ERR_VALUE;
+    aeroel__rat_ptrs(rt, &p);
+    aeroel__rat_eval(rt, &p, lambda[0], lambda[1], T, dT);
+    return AEROEL_OK;
+}
+
+/* LU with partial pivoting of a complex n x n matrix (interleaved); a zero
+ * pivot (an exact eigenvalue) is replaced by eps max |a_ij|, so that the
+ * solves return the null vector, scaled up but finite */
+static void aeroel__clu(int n, double *a, int *piv)
+{
+    int i, j, k;
+    double tiny = 0.0;
+    for (i = 0; i < 2 * n * n; i++) if (fabs(a[i]) > tiny) tiny = fabs(a[i]);
+    tiny = tiny > 0.0 ? 2.220446049250313e-16 * tiny : 1.0;
+    for (k = 0; k < n; k++) {
+        double best = -1.0, pr, pi, q, ir, ii;
+        int pk = k;
+        for (i = k; i < n; i++) {
+            double v = fabs(a[2 * ((size_t)i * n + k)]) + fabs(a[2 * ((size_t)i * n + k) + 1]);
+            if (v > best) { best = v; pk = i; }
+        }
+        piv[k] = pk;
+        if (pk != k)
+            for (j = 0; j < 2 * n; j++) {
+                double t = a[2 * (size_t)k * n + j];
+                a[2 * (size_t)k * n + j] = a[2 * (size_t)pk * n + j];
+                a[2 * (size_t)pk * n + j] = t;
+            }
+        pr = a[2 * ((size_t)k * n + k)]; pi = a[2 * ((size_t)k * n + k) + 1];
+        if (pr == 0.0 && pi == 0.0) { pr = a[2 * ((size_t)k * n + k)] = tiny; }
+        q = pr * pr + pi * pi;
+        ir = pr / q; ii = -pi / q;
+        for (i = k + 1; i < n; i++) {
+            double *ri = a + 2 * (size_t)i * n, *rk = a + 2 * (size_t)k * n;
+            double lr = ri[2 * k] * ir - ri[2 * k + 1] * ii, li = ri[2 * k] * ii + ri[2 * k + 1] * ir;
+            ri[2 * k] = lr; ri[2 * k + 1] = li;
+            if (lr == 0.0 && li == 0.0) continue;
+            for (j = k + 1; j < n; j++) {
+                ri[2 * j] -= lr * rk[2 * j] - li * rk[2 * j + 1];
+                ri[2 * j + 1] -= lr * rk[2 * j + 1] + li * rk[2 * j];
+            }
+        }
+    }
+}
+
+/* b <- T^-1 b (herm = 0) or T^-H b (herm = 1) from aeroel__clu */
+static void aeroel__clu_solve(int n, const double *a, const int *piv, double *b, int herm)
+{
+    int i, k;
+    if (!herm) {
+        for (k = 0; k < n; k++)
+            if (piv[k] != k) {
+                double t0 = b[2 * k], t1 = b[2 * k + 1];
+                b[2 * k] = b[2 * piv[k]]; b[2 * k + 1] = b[2 * piv[k] + 1];
+                b[2 * piv[k]] = t0; b[2 * piv[k] + 1] = t1;
+            }
+        for (i = 1; i < n; i++) {
+            const double *ri = a + 2 * (size_t)i * n;
+            double sr = b[2 * i], si = b[2 * i + 1];
+            for (k = 0; k < i; k++) {
+                sr -= ri[2 * k] * b[2 * k] - ri[2 * k + 1] * b[2 * k + 1];
+                si -= ri[2 * k] * b[2 * k + 1] + ri[2 * k + 1] * b[2 * k];
+            }
+            b[2 * i] = sr; b[2 * i + 1] = si;
+        }
+        for (i = n - 1; i >= 0; i--) {
+            const double *ri = a + 2 * (size_t)i * n;
+            double sr = b[2 * i], si = b[2 * i + 1], ur = ri[2 * i], ui = ri[2 * i + 1], q = ur * ur + ui * ui;
+            for (k = i + 1; k < n; k++) {
+                sr -= ri[2 * k] * b[2 * k] - ri[2 * k + 1] * b[2 * k + 1];
+                si -= ri[2 * k] * b[2 * k + 1] + ri[2 * k + 1] * b[2 * k];
+            }
+            b[2 * i] = (sr * ur + si * ui) / q;
+            b[2 * i + 1] = (si * ur - sr * ui) / q;
+        }
+        return;
+    }
+    /* U^H z = b, then L^H w = z, then undo the row swaps in reverse */
+    for (i = 0; i < n; i++) {
+        double sr = b[2 * i], si = b[2 * i + 1], ur = a[2 * ((size_t)i * n + i)], ui = -a[2 * ((size_t)i * n + i) + 1];
+        double q = ur * ur + ui * ui;
+        b[2 * i] = (sr * ur + si * ui) / q;
+        b[2 * i + 1] = (si * ur - sr * ui) / q;
+        sr = b[2 * i]; si = b[2 * i + 1];
+        for (k = i + 1; k < n; k++) {          /* b_k -= conj(U_ik) z_i */
+            double cr = a[2 * ((size_t)i * n + k)], ci = -a[2 * ((size_t)i * n + k) + 1];
+            b[2 * k] -= cr * sr - ci * si;
+            b[2 * k + 1] -= cr * si + ci * sr;
+        }
+    }
+    for (i = n - 1; i >= 0; i--) {
+        double sr = b[2 * i], si = b[2 * i + 1];
+        for (k = i + 1; k < n; k++) {          /* w_i -= conj(L_ki) w_k */
+            double cr = a[2 * ((size_t)k * n + i)], ci = -a[2 * ((size_t)k * n + i) + 1];
+            sr -= cr * b[2 * k] - ci * b[2 * k + 1];
+            si -= cr * b[2 * k + 1] + ci * b[2 * k];
+        }
+        b[2 * i] = sr; b[2 * i + 1] = si;
+    }
+    for (k = n - 1; k >= 0; k--)
+        if (piv[k] != k) {
+            double t0 = b[2 * k], t1 = b[2 * k + 1];
+            b[2 * k] = b[2 * piv[k]]; b[2 * k + 1] = b[2 * piv[k] + 1];
+            b[2 * piv[k]] = t0; b[2 * piv[k] + 1] = t1;
+        }
+}
+
+/* y = M x, complex n x n times complex n */
+static void aeroel__cmatvec(int n, const double *M, const double *x, double *y)
+{
+    int i, j;
+    for (i = 0; i < n; i++) {
+        const double *r = M + 2 * (size_t)i * n;
+        double sr = 0.0, si = 0.0;
+        for (j = 0; j < n; j++) {
+            sr += r[2 * j] * x[2 * j] - r[2 * j + 1] * x[2 * j + 1];
+            si += r[2 * j] * x[2 * j + 1] + r[2 * j + 1] * x[2 * j];
+        }
+        y[2 * i] = sr; y[2 * i + 1] = si;
+    }
+}
+
+/* u^H v */
+static void aeroel__cdot(int n, const double *u, const double *v, double *re, double *im)
+{
+    double sr = 0.0, si = 0.0;
+    int i;
+    for (i = 0; i < n; i++) {
+        sr += u[2 * i] * v[2 * i] + u[2 * i + 1] * v[2 * i + 1];
+        si += u[2 * i] * v[2 * i + 1] - u[2 * i + 1] * v[2 * i];
+    }
+    *re = sr; *im = si;
+}
+
+/* x <- x / s (complex s) */
+static void aeroel__cscale(int n, double *x, double sr, double si)
+{
+    double q = sr * sr + si * si;
+    int i;
+    for (i = 0; i < n; i++) {
+        double a = x[2 * i], b = x[2 * i + 1];
+        x[2 * i] = (a * sr + b * si) / q;
+        x[2 * i + 1] = (b * sr - a * si) / q;
+    }
+}
+
+/* unit 2-norm, the largest component real positive */
+static void aeroel__cnormalise(int n, double *x)
+{
+    double best = -1.0, br = 1.0, bi = 0.0, nrm = 0.0, a;
+    int i;
+    for (i = 0; i < n; i++) {
+        double m = x[2 * i] * x[2 * i] + x[2 * i + 1] * x[2 * i + 1];
+        nrm += m;
+        if (m > best) { best = m; br = x[2 * i]; bi = x[2 * i + 1]; }
+    }
+    if (!(nrm > 0.0)) return;
+    a = sqrt(best);
+    aeroel__cscale(n, x, br / a * sqrt(nrm), bi / a * sqrt(nrm));
+}
+
+/* the scale theta(lambda) of the backward error */
+static double aeroel__rat_theta(const aeroel_rational *rt, const aeroel__ratp *p, double lr, double li)
+{
+    double L = hypot(lr, li), th = p->nrm[2 * rt->maxpole] + L * p->nrm[2 * rt->maxpole + 1] +
+                                   L * L * sqrt((double)rt->ndof);
+    int g;
+    for (g = 0; g < rt->npole; g++) {
+        double dr = rt->pole[2 * g], di = rt->pole[2 * g + 1], h = p->nrm[2 * g] + L * p->nrm[2 * g + 1];
+        th += h / hypot(lr - dr, li - di);
+        if (di != 0.0) th += h / hypot(lr - dr, li + di);
+    }
+    return th;
+}
+
+#define AEROEL__NEWTON_MAX 50
+/* final: the extra factorization at the converged lambda (y, backward error) */
+static int aeroel__rat_newton(aeroel_rational *rt, double lambda[2], double rtol, double *x, double *y,
+                              aeroel_rational_info *info, int final)
+{
+    aeroel__ratp p;
+    double lr, li, dprev = INFINITY, d = INFINITY, w0;
+    int n, i, it, auto_start = 1, done = 0;
+    size_t n2;
+    if (!rt || !lambda || !x || !rt->mem) return AEROEL_ERR_NULL;
+    if (!rt->formed) return AEROEL_ERR_VALUE;
+    if (!aeroel__finite(lambda[0]) || !aeroel__finite(lambda[1]) || !aeroel__finite(rtol))
+        return AEROEL_ERR_NONFINITE;
+    if (rtol < 0.0 || rtol >= 1.0) return AEROEL_ERR_VALUE;
+    if (rtol == 0.0) rtol = 1e-12;
+    aeroel__rat_ptrs(rt, &p);
+    n = rt->ndof;
+    n2 = (size_t)n * n;
+    w0 = p.nrm[2 * rt->maxpole + 2];
+    lr = lambda[0]; li = lambda[1];
+    for (i = 0; i < 2 * n; i++) {
+        if (!aeroel__finite(x[i])) return AEROEL_ERR_NONFINITE;
+        if (x[i] != 0.0) auto_start = 0;
+    }
+    if (info) memset(info, 0, sizeof *info);
+    /* v0 = u (the normalisation u^H x = 1), v1 = F x, then T^-1 F x */
+    for (it = 0; it < AEROEL__NEWTON_MAX && !done; it++) {
+        double ur, ui, yr, yi, sc;
+        aeroel__rat_eval(rt, &p, lr, li, p.LU, p.F);
+        aeroel__clu(n, p.LU, rt->piv);
+        if (info) info->factorizations++;
+        if (auto_start) {              /* x = T^-1 e, e = (1, ..., 1) */
+            for (i = 0; i < n; i++) { x[2 * i] = 1.0; x[2 * i + 1] = 0.0; }
+            aeroel__clu_solve(n, p.LU, rt->piv, x, 0);
+            auto_start = 0;
+        }
+        if (it == 0) {
+            aeroel__cnormalise(n, x);
+            memcpy(p.v0, x, sizeof(double) * 2 * n);
+        }
+        aeroel__cmatvec(n, p.F, x, p.v1);
+        aeroel__clu_solve(n, p.LU, rt->piv, p.v1, 0);
+        aeroel__cdot(n, p.v0, x, &ur, &ui);
+        if (rt->npole > 0) {
+            /* Newton on (lambda - d) T, d the pole nearest lambda: the same
+               eigenvalues, no overshoot across a nearby pole (the step of
+               (lambda - a) / (lambda - d) from the far side of a jumps past
+               d); y <- y + x / (lambda - d) */
+            double bd = INFINITY, br = 0.0, bi = 0.0, qd;
+            int g;
+            for (g = 0; g < rt->npole; g++) {
+                double dr = rt->pole[2 * g], di = rt->pole[2 * g + 1];
+                double d1 = hypot(lr - dr, li - di), d2 = hypot(lr - dr, li + di);
+                if (d1 < bd) { bd = d1; br = lr - dr; bi = li - di; }
+                if (d2 < bd) { bd = d2; br = lr - dr; bi = li + di; }
+            }
+            qd = br * br + bi * bi;
+            if (qd > 0.0) {
+                double rr = br / qd, ri = -bi / qd;
+                for (i = 0; i < n; i++) {
+                    p.v1[2 * i] += rr * x[2 * i] - ri * x[2 * i + 1];
+                    p.v1[2 * i + 1] += rr * x[2 * i + 1] + ri * x[2 * i];
+                }
+            }
+        }
+        aeroel__cdot(n, p.v0, p.v1, &yr, &yi);
+        if (!(yr * yr + yi * yi > 0.0) || !aeroel__finite(yr) || !aeroel__finite(yi)) return AEROEL_ERR_NOCONV;
+        {   /* delta = u^H x / u^H y */
+            double q = yr * yr + yi * yi, dr = (ur * yr + ui * yi) / q, di = (ui * yr - ur * yi) / q;
+            lr -= dr; li -= di;
+            d = hypot(dr, di);
+        }
+        memcpy(x, p.v1, sizeof(double) * 2 * n);
+        aeroel__cscale(n, x, yr, yi);
+        if (!aeroel__finite(lr) || !aeroel__finite(li)) return AEROEL_ERR_NOCONV;
+        sc = hypot(lr, li);
+        if (sc < w0) sc = w0;
+        /* converged, or at round-off: corrections no longer shrinking */
+        if (d <= rtol * sc || (d <= 1e-8 * sc && d > 0.5 * dprev)) done = 1;
+        dprev = d;
+    }
+    if (!done) return AEROEL_ERR_NOCONV;
+    if (final) {
+        /* one more factorization at the converged lambda: x refined by one
+           inverse-iteration step, the left vector, the backward error */
+        double tr, ti, q = 0.0, r = 0.0;
+        aeroel__rat_eval(rt, &p, lr, li, p.T, p.F);
+        memcpy(p.LU, p.T, sizeof(double) * 2 * n2);
+        aeroel__clu(n, p.LU, rt->piv);
+        if (info) info->factorizations++;
+        aeroel__cmatvec(n, p.F, x, p.v1);
+        aeroel__clu_solve(n, p.LU, rt->piv, p.v1, 0);
+        for (i = 0; i < 2 * n; i++) if (!aeroel__finite(p.v1[i])) return AEROEL_ERR_NOCONV;
+        memcpy(x, p.v1, sizeof(double) * 2 * n);
+        aeroel__cnormalise(n, x);
+        if (y) {
+            memcpy(y, x, sizeof(double) * 2 * n);
+            aeroel__clu_solve(n, p.LU, rt->piv, y, 1);
+            aeroel__cmatvec(n, p.F, x, p.v1);
+            aeroel__cdot(n, y, p.v1, &tr, &ti);       /* y^H F x */
+            if (!(tr * tr + ti * ti > 0.0)) return AEROEL_ERR_NOCONV;
+            /* y <- y / conj(y^H F x) makes y^H F x = 1 */
+            aeroel__cscale(n, y, tr, -ti);
+        }
+        if (info) {
+            aeroel__cmatvec(n, p.T, x, p.v1);
+            for (i = 0; i < 2 * n; i++) { r += p.v1[i] * p.v1[i]; q += x[i] * x[i]; }
+            info->backward_error = sqrt(r) / (aeroel__rat_theta(rt, &p, lr, li) * sqrt(q));
+        }
+    } else {
+        aeroel__cnormalise(n, x);
+    }
+    if (info) info->correction = d;
+    lambda[0] = lr; lambda[1] = li;
+    return AEROEL_OK;
+}
+
+AEROEL_DEF int aeroel_rational_newton(aeroel_rational *rt, double lambda[2], double rtol, double *x,
+                                      double *y, aeroel_rational_info *info)
+{
+    return aeroel__rat_newton(rt, lambda, rtol, x, y, info, y != NULL || info != NULL);
+}
+
+/* ========================================================================== */
 /*  7. LINEAR ALGEBRA                                                           */
 /* ========================================================================== */
 AEROEL_DEF int aeroel_cholesky(int n, double *a, int lda)
@@ -5213,8 +5863,14 @@ static int aeroel__coalescence(aeroel_aeroelastic *ae, double density, double so
     return s_;
 }
 
+static int aeroel__boundary_rational(aeroel_aeroelastic *ae, aeroel_flow f, const aeroel_search *sr,
+                                     double ml, double mu, const double *lr, const double *li,
+                                     const double *wr, const double *wi, double tol, aeroel_instability *res);
+
 /* The boundary search: a coarse sweep brackets the first Mach number at
- * which an eigenvalue has a positive real part; the crossing is then refined
+ * which an eigenvalue has a positive real part; by default the crossing and
+ * the coalescence tracking then run on T (aeroel__boundary_rational). The
+ * full path, by request or where that declines: the crossing is refined
  * on the real part of that eigenvalue, followed from step to step by
  * proximity (smooth in M, so the Illinois variant of false position
  * converges superlinearly), with bisection whenever two steps have not
@@ -5257,6 +5913,10 @@ static int aeroel__stability(aeroel_aeroelastic *ae, double density, double spee
         if (o->tol != 0.0) sr.tol = o->tol;
         sr.skip_coalescence = o->skip_coalescence;
     }
+    sr.method = o ? o->method : AEROEL_SEARCH_RATIONAL;
+    if (sr.method != AEROEL_SEARCH_RATIONAL && sr.method != AEROEL_SEARCH_EIG)
+        return aeroel__fail(&ae->error, AEROEL_ERR_VALUE, "o", "method", 1, sr.method,
+                            "must be AEROEL_SEARCH_RATIONAL or AEROEL_SEARCH_EIG");
     AEROEL__TRY(aeroel__check_search(ae, &sr, density, speed_of_sound));
     f.density = density; f.speed_of_sound = speed_of_sound; f.mach = sr.mach_to;
     ns = ae->nstate;
@@ -5284,6 +5944,18 @@ static int aeroel__stability(aeroel_aeroelastic *ae, double density, double spee
     if (!found) { res->type = AEROEL_STABLE; goto done; }     /* none in range: a result */
     i = aeroel__argmax_re(ns, wr, wi);
     ur = wr[i]; ui = wi[i]; gu = ur;
+    if (sr.method == AEROEL_SEARCH_RATIONAL) {
+        /* the crossing and the coalescence on T; the full path where it declines */
+        int nsol = res->nsolves, nrat;
+        s_ = aeroel__boundary_rational(ae, f, &sr, ml, mu, lr, li, wr, wi, tol, res);
+        if (s_ == AEROEL_OK || s_ < 0) goto done;
+        nrat = res->nrational;
+        memset(res, 0, sizeof *res);
+        aeroel__set_code(res->code, "-");
+        res->nsolves = nsol;
+        res->nrational = nrat;
+        s_ = AEROEL_OK;
+    }
     if (k > 0) {
         i = aeroel__nearest(ns, lr, li, ur, ui);
         vr = lr[i]; vi = li[i]; gl = vr;
@@ -5741,6 +6413,465 @@ AEROEL_DEF int aeroel_vg_static(aeroel_aeroelastic *ae, double density, double s
     return ae ? aeroel__err_finish(&ae->error, s_, "aeroel_vg_static") : s_;
 }
 
+/* -------------------------------------------------------------------------- */
+/*  the search on the rational eigenproblem (section 6b)                       */
+/* -------------------------------------------------------------------------- */
+/* |a^H M b|^2 / (a^H M a  b^H M b), complex interleaved a, b; Mb = M b given */
+static double aeroel__cmac(int n, const double *M, const double *a, const double *b, const double *Mb)
+{
+    double re = 0.0, im = 0.0, aa = 0.0, bb = 0.0;
+    int i, j;
+    for (i = 0; i < n; i++) {
+        double mar = 0.0, mai = 0.0;
+        for (j = 0; j < n; j++) {
+            mar += M[(size_t)i * n + j] * a[2 * j];
+            mai += M[(size_t)i * n + j] * a[2 * j + 1];
+        }
+        aa += a[2 * i] * mar + a[2 * i + 1] * mai;
+        bb += b[2 * i] * Mb[2 * i] + b[2 * i + 1] * Mb[2 * i + 1];
+        re += a[2 * i] * Mb[2 * i] + a[2 * i + 1] * Mb[2 * i + 1];
+        im += a[2 * i] * Mb[2 * i + 1] - a[2 * i + 1] * Mb[2 * i];
+    }
+    return aa > 0.0 && bb > 0.0 ? (re * re + im * im) / (aa * bb) : 0.0;
+}
+
+static void aeroel__rmatvec2(int n, const double *M, const double *x, double *y)
+{
+    int i, j;
+    for (i = 0; i < n; i++) {
+        double sr = 0.0, si = 0.0;
+        for (j = 0; j < n; j++) { sr += M[(size_t)i * n + j] * x[2 * j]; si += M[(size_t)i * n + j] * x[2 * j + 1]; }
+        y[2 * i] = sr; y[2 * i + 1] = si;
+    }
+}
+
+/* The coalescence classification of aeroel__coalescence by continuation on T,
+ * along the same path (AEROEL__VG_START, a lead-in in steps of at most
+ * AEROEL__VG_LEAD to m0, then AEROEL__COAL_PATH points to m1). At the start,
+ * natural mode k is refined from i omega_k and its shape, and kept if it
+ * lands within 30 % of i omega_k with a mass-weighted MAC >= 0.5. At each
+ * later point every branch is refined from the secant prediction of its
+ * eigenvalue and its last vector; then the branches are assigned to the new
+ * roots by the score of aeroel__vg_step (MAC less a quarter of the step in
+ * lambda relative to the branch's scale), greedily. A step is accepted when
+ * that assignment is every branch's own root, no two roots coincide (1e-6),
+ * each MAC is >= 0.5 and each root lies no farther from its prediction than
+ * the predicted step (at least 5 % of the branch's scale: Newton can land
+ * on another root, e.g. a real one, that the correlation alone accepts);
+ * otherwise it is halved, down to 1/16, where the MAC bound is dropped.
+ * Returns 1 to decline (the caller then uses aeroel__coalescence). */
+#define AEROEL__COAL_HALVINGS 4
+/* Newton's tolerance in the tracking: quadratic convergence leaves ~1e-14
+ * relative after a correction of 1e-7 */
+#define AEROEL__TRACK_RTOL 1e-7
+typedef struct aeroel__ctrack {
+    aeroel_aeroelastic *ae;
+    aeroel_rational *rt;
+    aeroel_flow f;
+    aeroel_modes md;
+    int nm, nd, nfac;
+    double m, mprev, mprev2;        /* current and previous Mach numbers */
+    double *lam, *lamp, *lamp2, *x, *nl, *nx, *Mx, sc[36];
+} aeroel__ctrack;
+
+/* one continuation step to mb (accurate: a recorded point, Newton to
+ * AEROEL__TRACK_RTOL; else to 1e-3, which leaves ~1e-6 for the prediction
+ * and the correlation). The prediction extrapolates the last three points
+ * (quadratic), or two; a step more than twice the last is split. */
+static int aeroel__ctrack_step(aeroel__ctrack *c, double mb, int depth, int accurate)
+{
+    int nm = c->nm, nd = c->nd, k, j, s_, ok = 1;
+    double h0 = c->m - c->mprev, h1 = c->mprev - c->mprev2, u = mb - c->m;
+    /* Lagrange weights on (m, mprev, mprev2) at mb */
+    double a0 = 1.0, a1 = 0.0, a2 = 0.0;
+    if (h0 > 0.0 && h1 > 0.0) {
+        double d0 = mb - c->mprev, d2 = mb - c->mprev2;
+        a0 = d0 * d2 / (h0 * (h0 + h1));
+        a1 = -u * d2 / (h0 * h1);
+        a2 = u * d0 / ((h0 + h1) * h1);
+    } else if (h0 > 0.0) {
+        a0 = 1.0 + u / h0; a1 = -u / h0;
+    }
+    if (h0 > 0.0 && u > 2.0000001 * h0) {  /* steps grow at most twofold: extrapolation stays sane */
+        if ((s_ = aeroel__ctrack_step(c, c->m + 2.0 * h0, depth, 0)) != AEROEL_OK) return s_;
+        return aeroel__ctrack_step(c, mb, depth, accurate);
+    }
+    c->f.mach = mb;
+    if ((s_ = aeroel_rational_form(c->rt, c->ae, &c->f)) != AEROEL_OK) return s_;
+    for (k = 0; k < nm && ok; k++) {
+        double *l = c->nl + 2 * k;
+        aeroel_rational_info inf;
+        l[0] = a0 * c->lam[2 * k] + a1 * c->lamp[2 * k] + a2 * c->lamp2[2 * k];
+        l[1] = a0 * c->lam[2 * k + 1] + a1 * c->lamp[2 * k + 1] + a2 * c->lamp2[2 * k + 1];
+        memcpy(c->nx + (size_t)2 * nd * k, c->x + (size_t)2 * nd * k, sizeof(double) * 2 * nd);
+        s_ = aeroel__rat_newton(c->rt, l, accurate ? AEROEL__TRACK_RTOL : 1e-3, c->nx + (size_t)2 * nd * k, NULL,
+                                &inf, 0);
+        c->nfac += inf.factorizations;
+        if (s_ == AEROEL_ERR_NOCONV) ok = 0;
+        else if (s_ != AEROEL_OK) return s_;
+        else aeroel__rmatvec2(nd, c->ae->st->M, c->nx + (size_t)2 * nd * k, c->Mx + (size_t)2 * nd * k);
+    }
+    for (k = 0; k < nm && ok; k++) {      /* a root below the real axis: its conjugate */
+        double *l = c->nl + 2 * k, *x = c->nx + (size_t)2 * nd * k;
+        if (l[1] < 0.0) {
+            l[1] = -l[1];
+            for (j = 0; j < nd; j++) { x[2 * j + 1] = -x[2 * j + 1]; c->Mx[(size_t)2 * nd * k + 2 * j + 1] *= -1.0; }
+        }
+        for (j = 0; j < k && ok; j++)     /* two branches on one root */
+            if (hypot(l[0] - c->nl[2 * j], l[1] - c->nl[2 * j + 1]) <= 1e-6 * hypot(l[0], l[1])) ok = 0;
+    }
+    for (k = 0; k < nm && ok; k++) {      /* the scores of aeroel__vg_step */
+        double lr = c->lam[2 * k], li = c->lam[2 * k + 1], scale = hypot(lr, li) + c->md.omega[k];
+        for (j = 0; j < nm; j++) {
+            double *l = c->nl + 2 * j;
+            double q = aeroel__cmac(nd, c->ae->st->M, c->x + (size_t)2 * nd * k, c->nx + (size_t)2 * nd * j,
+                                    c->Mx + (size_t)2 * nd * j);
+            c->sc[k * nm + j] = q - 0.25 * hypot(l[0] - lr, l[1] - li) / scale;
+            if (j == k && depth < AEROEL__COAL_HALVINGS && q < 0.5) ok = 0;
+        }
+    }
+    for (k = 0; k < nm && ok; k++) {      /* no farther from the prediction than the step */
+        double *l = c->nl + 2 * k, lr = c->lam[2 * k], li = c->lam[2 * k + 1];
+        double pr = a0 * lr + a1 * c->lamp[2 * k] + a2 * c->lamp2[2 * k];
+        double pi = a0 * li + a1 * c->lamp[2 * k + 1] + a2 * c->lamp2[2 * k + 1];
+        double step = hypot(pr - lr, pi - li), fl = 0.05 * (hypot(lr, li) + c->md.omega[k]);
+        if (!(hypot(l[0] - pr, l[1] - pi) <= (step > fl ? step : fl))) ok = 0;
+    }
+    if (ok) {                             /* greedy assignment: the identity? */
+        int asg[6], used[6], n;
+        for (k = 0; k < nm; k++) asg[k] = used[k] = -1;
+        for (n = 0; n < nm; n++) {
+            double best = -INFINITY;
+            int bk = -1, bj = -1;
+            for (k = 0; k < nm; k++)
+                for (j = 0; j < nm; j++)
+                    if (asg[k] < 0 && used[j] < 0 && c->sc[k * nm + j] > best) {
+                        best = c->sc[k * nm + j]; bk = k; bj = j;
+                    }
+            if (bk < 0) break;
+            asg[bk] = bj; used[bj] = bk;
+        }
+        for (k = 0; k < nm; k++) if (asg[k] != k) ok = 0;
+    }
+    if (!ok) {
+        double m0 = c->m;
+        if (depth >= AEROEL__COAL_HALVINGS) return 1;
+        if ((s_ = aeroel__ctrack_step(c, 0.5 * (m0 + mb), depth + 1, 0)) != AEROEL_OK) return s_;
+        return aeroel__ctrack_step(c, mb, depth + 1, accurate);
+    }
+    memcpy(c->lamp2, c->lamp, sizeof(double) * 2 * nm);
+    memcpy(c->lamp, c->lam, sizeof(double) * 2 * nm);
+    c->mprev2 = c->mprev;
+    memcpy(c->lam, c->nl, sizeof(double) * 2 * nm);
+    memcpy(c->x, c->nx, sizeof(double) * 2 * (size_t)nd * nm);
+    c->mprev = c->m;
+    c->m = mb;
+    return AEROEL_OK;
+}
+
+static int aeroel__coal_rational(aeroel_aeroelastic *ae, aeroel_rational *rt, aeroel_flow f, double m0,
+                                 double m1, double gk, double wk, aeroel_instability *res)
+{
+    aeroel__ctrack c;
+    double *mem, st_om[6], en_sg[6], en_om[6], best = INFINITY, dbest = INFINITY, mcur;
+    int nd = ae->ndof, nm = nd < 6 ? nd : 6, k, u, s_ = AEROEL_OK, ic = -1, i;
+    res->coalescence = 0;
+    res->gap_start = res->gap_onset = INFINITY;
+    if (!(m1 > m0)) return AEROEL_OK;
+    if ((s_ = aeroel_modes_compute(ae->st, &c.md)) != AEROEL_OK) return s_;
+    mem = (double *)AEROEL_MALLOC(sizeof(double) * (8 * (size_t)nm + 8 * (size_t)nd * nm));
+    if (!mem) { aeroel_modes_free(&c.md); return AEROEL_ERR_NOMEM; }
+    c.ae = ae; c.rt = rt; c.f = f; c.nm = nm; c.nd = nd; c.nfac = 0;
+    c.lam = mem; c.lamp = c.lam + 2 * nm; c.lamp2 = c.lamp + 2 * nm; c.nl = c.lamp2 + 2 * nm;
+    c.x = c.nl + 2 * nm; c.nx = c.x + (size_t)2 * nd * nm; c.Mx = c.nx + (size_t)2 * nd * nm;
+    /* the start near zero airspeed */
+    mcur = m0 > AEROEL__VG_START ? AEROEL__VG_START : m0;
+    c.f.mach = mcur;
+    if ((s_ = aeroel_rational_form(rt, ae, &c.f)) != AEROEL_OK) goto done;
+    for (k = 0; k < nm && s_ == AEROEL_OK; k++) {
+        double *l = c.lam + 2 * k, *x = c.x + (size_t)2 * nd * k, wk0 = c.md.omega[k];
+        aeroel_rational_info inf;
+        l[0] = 0.0; l[1] = wk0;
+        for (i = 0; i < nd; i++) { x[2 * i] = c.md.shapes[(size_t)i * nd + k]; x[2 * i + 1] = 0.0; }
+        memcpy(c.nx, x, sizeof(double) * 2 * nd);
+        s_ = aeroel__rat_newton(rt, l, AEROEL__TRACK_RTOL, x, NULL, &inf, 0);
+        c.nfac += inf.factorizations;
+        if (s_ == AEROEL_ERR_NOCONV) { s_ = 1; break; }
+        if (s_ != AEROEL_OK) break;
+        aeroel__rmatvec2(nd, ae->st->M, x, c.Mx);
+        if (!(hypot(l[0], l[1] - wk0) <= 0.3 * wk0) || !(l[1] > 0.0) ||
+            aeroel__cmac(nd, ae->st->M, c.nx, x, c.Mx) < 0.5)
+            s_ = 1;
+        for (i = 0; i < k && s_ == AEROEL_OK; i++)
+            if (hypot(l[0] - c.lam[2 * i], l[1] - c.lam[2 * i + 1]) <= 1e-6 * hypot(l[0], l[1])) s_ = 1;
+    }
+    if (s_ != AEROEL_OK) goto done;
+    memcpy(c.lamp, c.lam, sizeof(double) * 2 * nm);
+    memcpy(c.lamp2, c.lam, sizeof(double) * 2 * nm);
+    c.m = c.mprev = c.mprev2 = mcur;
+    for (u = 0; u < AEROEL__COAL_PATH && s_ == AEROEL_OK; u++) {
+        double mu = m0 + (m1 - m0) * u / (AEROEL__COAL_PATH - 1.0);
+        double h = u == 0 ? AEROEL__VG_LEAD : 1.0, gap = fabs(mu - mcur);
+        int nsub = gap > h ? (int)ceil(gap / h) : 1, sub;
+        if (gap > 0.0)
+            for (sub = 1; sub <= nsub && s_ == AEROEL_OK; sub++)
+                s_ = aeroel__ctrack_step(&c, sub == nsub ? mu : mcur + (mu - mcur) * sub / nsub, 0,
+                                         sub == nsub && (u == 0 || u == AEROEL__COAL_PATH - 1));
+        if (s_ != AEROEL_OK) break;
+        for (k = 0; k < nm; k++) {
+            if (u == 0) st_om[k] = c.lam[2 * k + 1];
+            en_sg[k] = c.lam[2 * k]; en_om[k] = c.lam[2 * k + 1];
+        }
+        mcur = mu;
+    }
+    if (s_ != AEROEL_OK) goto done;
+    for (k = 0; k < nm; k++) {               /* the unstable branch */
+        double d = hypot(en_sg[k] - gk, en_om[k] - wk);
+        if (d < best) { best = d; ic = k; }
+    }
+    for (k = 0; ic >= 0 && k < nm; k++) {    /* its neighbour */
+        double d = fabs(en_om[k] - en_om[ic]);
+        if (k == ic || !(en_om[k] > 0.0) || !(d < dbest)) continue;
+        dbest = d;
+        res->gap_onset = d;
+        res->gap_start = fabs(st_om[k] - st_om[ic]);
+    }
+    res->coalescence = res->gap_onset < 0.5 * res->gap_start;
+done:
+    res->nrational += c.nfac;
+    AEROEL_FREE(mem);
+    aeroel_modes_free(&c.md);
+    return s_;
+}
+
+/* The crossing of one root (c->lu at c->mu, c->ll at c->ml, refined on T
+ * already) by the Illinois variant of false position; 1 declines */
+typedef struct aeroel__cross {
+    double ml, mu, ll[2], lu[2], gl, gu, mach, *xl, *xu, size;   /* size: |lambda| at the coarse mu */
+    int cplx;
+} aeroel__cross;
+
+static int aeroel__rat_cross(aeroel_aeroelastic *ae, aeroel_rational *rt, aeroel_flow f, double wtol,
+                             aeroel__cross *c, double *xt, double *Mx, aeroel_instability *res)
+{
+    aeroel_rational_info inf;
+    double gl = c->gl, gu = c->gu, wprev = 2.0 * (c->mu - c->ml);
+    int nd = ae->ndof, it, side = 0, s_;
+    for (it = 0; it < 200 && c->mu - c->ml > wtol; it++) {
+        double mt = c->mu - gu * (c->mu - c->ml) / (gu - gl), t, pr, pi_, lt[2];
+        const double *xn;
+        if (!(mt > c->ml && mt < c->mu) || (it % 2 == 0 && c->mu - c->ml > 0.5 * wprev)) mt = 0.5 * (c->ml + c->mu);
+        if (it % 2 == 0) wprev = c->mu - c->ml;
+        /* a root estimate within 0.4 wtol of an end: step past it, closing the bracket */
+        if (mt < c->ml + 0.4 * wtol) mt = c->ml + 0.4 * wtol;
+        if (mt > c->mu - 0.4 * wtol) mt = c->mu - 0.4 * wtol;
+        t = (mt - c->ml) / (c->mu - c->ml);
+        pr = c->ll[0] + t * (c->lu[0] - c->ll[0]); pi_ = c->ll[1] + t * (c->lu[1] - c->ll[1]);
+        xn = t < 0.5 ? c->xl : c->xu;
+        memcpy(xt, xn, sizeof(double) * 2 * nd);
+        lt[0] = pr; lt[1] = pi_;
+        f.mach = mt;
+        if ((s_ = aeroel_rational_form(rt, ae, &f)) != AEROEL_OK) return s_;
+        s_ = aeroel__rat_newton(rt, lt, 1e-10, xt, NULL, &inf, 0);
+        res->nrational += inf.factorizations;
+        if (s_ == AEROEL_ERR_NOCONV) return 1;
+        if (s_ != AEROEL_OK) return s_;
+        aeroel__rmatvec2(nd, ae->st->M, xt, Mx);
+        if ((lt[1] != 0.0) != c->cplx || aeroel__cmac(nd, ae->st->M, xn, xt, Mx) < 0.5 ||
+            !(hypot(lt[0] - pr, lt[1] - pi_) <= hypot(c->lu[0] - c->ll[0], c->lu[1] - c->ll[1]) +
+                                                    1e-3 * hypot(pr, pi_)))
+            return 1;
+        if (lt[0] > 0.0) {
+            c->mu = mt; c->lu[0] = lt[0]; c->lu[1] = lt[1]; gu = c->gu = lt[0];
+            memcpy(c->xu, xt, sizeof(double) * 2 * nd);
+            if (side == 1) gl *= 0.5;
+            side = 1;
+        } else {
+            c->ml = mt; c->ll[0] = lt[0]; c->ll[1] = lt[1]; gl = c->gl = lt[0];
+            memcpy(c->xl, xt, sizeof(double) * 2 * nd);
+            if (side == -1) gu *= 0.5;
+            side = -1;
+        }
+    }
+    if (c->mu - c->ml > wtol) return 1;
+    c->mach = c->ml + (c->mu - c->ml) * (0.0 - c->gl) / (c->gu - c->gl);
+    if (!(c->mach >= c->ml && c->mach <= c->mu)) c->mach = c->mu;
+    return AEROEL_OK;
+}
+
+/* The boundary on T after the coarse sweep has bracketed it (ml stable, mu
+ * unstable; ml == mu: unstable at the start). Each root unstable at mu (up
+ * to four) is refined on T at both ends (from the eigenvalues of the sweep,
+ * so it stays on A's; at ml the one nearest it), then the crossing of its
+ * real part is found by aeroel__rat_cross: each point refined by Newton
+ * from the interpolated eigenvalue, until the bracket is below min(tol,
+ * 1e-8); a point whose root is not the tracked one (of the other kind, real
+ * or complex; a mass-weighted MAC below 0.5 with the nearer end's vector;
+ * or farther from the prediction than the ends' distance + 1e-3 of its
+ * size) declines (returns 1; the full search follows). The Mach number is
+ * the zero of the line through the ends' real parts: Re lambda = 0 to
+ * O(bracket^2); the earliest crossing is the boundary. One eigenvalue solve
+ * of A at its final stable end confirms that the tracked root is A's there
+ * (within 1e-6 of its size, or at divergence of the sweep's root at mu) and
+ * that no other is unstable (else it declines: a root of a close pair can
+ * pass for the other). The vector for shares, branch and code is T's at mu. */
+static int aeroel__boundary_rational(aeroel_aeroelastic *ae, aeroel_flow f, const aeroel_search *sr,
+                                     double ml, double mu, const double *lr, const double *li,
+                                     const double *wr, const double *wi, double tol, aeroel_instability *res)
+{
+    aeroel_rational rt;
+    aeroel_rational_info inf;
+    aeroel__cross cr[4], *cb = NULL;
+    double *w, *xt, *Mx, *x0, lu[2], wtol, V[6 * AEROEL_MAX_FUNCS], *xu;
+    int nd = ae->ndof, ns = ae->nstate, cand[4], nc = 0, i, j, s_, cplx;
+    for (i = 0; i < ns; i++)
+        if (wr[i] > tol && wi[i] >= 0.0) {
+            if (nc == 4) return 1;
+            cand[nc++] = i;
+        }
+    if (nc == 0) return 1;
+    if ((s_ = aeroel_rational_init(&rt, ae)) != AEROEL_OK) return s_;
+    /* xt, Mx, then xl, xu of each candidate (2 nd each), x0, then A's spectrum */
+    w = (double *)AEROEL_MALLOC(sizeof(double) * (22 * (size_t)nd + 2 * (size_t)ns));
+    if (!w) { aeroel_rational_free(&rt); return AEROEL_ERR_NOMEM; }
+    memset(w, 0, sizeof(double) * 22 * (size_t)nd);
+    xt = w; Mx = xt + 2 * nd; x0 = w + 20 * (size_t)nd;
+    wtol = sr->tol < 1e-8 ? sr->tol : 1e-8;
+    for (j = 0; j < nc; j++) {
+        aeroel__cross *c = cr + j;
+        int ic = cand[j];
+        c->xl = w + (4 + 4 * (size_t)j) * nd;
+        c->xu = c->xl + 2 * nd;
+        c->ml = ml; c->mu = mu;
+        c->cplx = wi[ic] != 0.0;
+        c->lu[0] = wr[ic]; c->lu[1] = wi[ic];
+        c->size = hypot(wr[ic], wi[ic]);
+        f.mach = mu;
+        if ((s_ = aeroel_rational_form(&rt, ae, &f)) != AEROEL_OK) goto done;
+        s_ = aeroel__rat_newton(&rt, c->lu, 1e-10, c->xu, NULL, &inf, 0);
+        res->nrational += inf.factorizations;
+        if (s_ != AEROEL_OK) { if (s_ == AEROEL_ERR_NOCONV) s_ = 1; goto done; }
+        s_ = 1;
+        if (!(hypot(c->lu[0] - wr[ic], c->lu[1] - wi[ic]) <= 1e-6 * hypot(wr[ic], wi[ic]) + 1e-300) ||
+            (c->lu[1] != 0.0) != c->cplx || !(c->lu[0] > 0.0))
+            goto done;
+        c->gu = c->lu[0];
+        c->mach = mu;
+        if (ml < mu) {
+            /* its root at ml: the nearest, else the next two nearest, until
+               the crossing is continuous (the ends' roots within 1e-4 of
+               their size: a bracket of 1e-8 moves a root by ~1e-6 of it) */
+            aeroel__cross c0 = *c;
+            double used[3][2];
+            int att, ok = 0;
+            memcpy(x0, c->xu, sizeof(double) * 2 * nd);
+            for (att = 0; att < 3 && !ok; att++) {
+                double best = INFINITY;
+                int k, q;
+                i = -1;
+                for (k = 0; k < ns; k++) {
+                    double d;
+                    if (li[k] < 0.0) continue;
+                    for (q = 0; q < att; q++) if (lr[k] == used[q][0] && li[k] == used[q][1]) break;
+                    if (q < att) continue;
+                    d = hypot(lr[k] - wr[ic], li[k] - wi[ic]);
+                    if (d < best) { best = d; i = k; }
+                }
+                if (i < 0) break;
+                used[att][0] = lr[i]; used[att][1] = li[i];
+                *c = c0;
+                memcpy(c->xu, x0, sizeof(double) * 2 * nd);
+                c->ll[0] = lr[i]; c->ll[1] = li[i];
+                memset(c->xl, 0, sizeof(double) * 2 * nd);
+                f.mach = ml;
+                if ((s_ = aeroel_rational_form(&rt, ae, &f)) != AEROEL_OK) goto done;
+                s_ = aeroel__rat_newton(&rt, c->ll, 1e-10, c->xl, NULL, &inf, 0);
+                res->nrational += inf.factorizations;
+                if (s_ == AEROEL_ERR_NOCONV) continue;
+                if (s_ != AEROEL_OK) goto done;
+                aeroel__rmatvec2(nd, ae->st->M, c->xu, Mx);
+                if (!(hypot(c->ll[0] - lr[i], c->ll[1] - li[i]) <= 1e-6 * hypot(lr[i], li[i]) + 1e-300) ||
+                    (c->ll[1] != 0.0) != c->cplx || !(c->ll[0] <= 0.0) ||
+                    aeroel__cmac(nd, ae->st->M, c->xl, c->xu, Mx) < 0.5)
+                    continue;
+                c->gl = c->ll[0];
+                if ((s_ = aeroel__rat_cross(ae, &rt, f, wtol, c, xt, Mx, res)) < 0) goto done;
+                ok = s_ == AEROEL_OK &&
+                     hypot(c->lu[0] - c->ll[0], c->lu[1] - c->ll[1]) <= 1e-4 * (hypot(c->lu[0], c->lu[1]) + c->size);
+            }
+            s_ = 1;
+            if (!ok) goto done;
+        }
+        if (!cb || c->mach < cb->mach) cb = c;
+    }
+    s_ = 1;
+    if (ml < mu) {
+        /* the whole spectrum at the stable end: nothing else unstable there */
+        aeroel__ratp rp;
+        double g, tl, *er = w + 22 * (size_t)nd, *ei = er + ns, d = INFINITY, sc;
+        int k, kc = -1;
+        aeroel__rat_ptrs(&rt, &rp);
+        f.mach = cb->ml;
+        if ((s_ = aeroel__growth(ae, &f, rp.A, er, ei, &g, &tl)) != AEROEL_OK) goto done;
+        res->nsolves++;
+        s_ = 1;
+        for (k = 0; k < ns; k++)          /* A's copy of the tracked root */
+            if (hypot(er[k] - cb->ll[0], fabs(ei[k]) - cb->ll[1]) < d) {
+                d = hypot(er[k] - cb->ll[0], fabs(ei[k]) - cb->ll[1]);
+                kc = k;
+            }
+        sc = hypot(cb->ll[0], cb->ll[1]) + cb->size;
+        if (!(d <= 1e-6 * sc)) goto done;
+        for (k = 0; k < ns; k++)
+            if (er[k] > tl && !(er[k] == er[kc] && fabs(ei[k]) == fabs(ei[kc]))) goto done;
+    }
+    ml = cb->ml; mu = cb->mu;
+    lu[0] = cb->lu[0]; lu[1] = cb->lu[1];
+    xu = cb->xu;
+    cplx = cb->cplx;
+    res->mach = cb->mach;
+    s_ = AEROEL_OK;
+    res->path |= 1;
+    res->speed = res->mach * f.speed_of_sound;
+    res->frequency = fabs(lu[1]);
+    res->at_start = !(ml < mu);
+    res->eig_re = lu[0];
+    res->eig_im = fabs(lu[1]);
+    for (i = 0; i < nd; i++) { V[2 * i] = xu[2 * i]; V[2 * i + 1] = xu[2 * i + 1]; }
+    aeroel__vec_shares(ae->st, V, 2, 0, cplx, res->share);
+    if ((s_ = aeroel__branch(ae->st, V, 2, 0, cplx, res)) != AEROEL_OK) goto done;
+    if (!cplx) {
+        double q[3 * AEROEL_MAX_FUNCS], fld[7], et = 0.0, eb = 0.0;
+        double tl = tan(ae->wing.sweep_deg * AEROEL__PI / 180.0);
+        res->type = AEROEL_DIVERGENCE;
+        for (i = 0; i < nd; i++) q[i] = xu[2 * i];
+        for (i = 0; i <= 32; i++) {
+            aeroel_structure_fields(ae->st, q, ae->st->length * i / 32.0, fld);
+            et += fld[3] * fld[3];
+            eb += tl * tl * fld[1] * fld[1];
+        }
+        aeroel__set_code(res->code, et >= eb ? "DT" : "DB");
+    } else {
+        res->type = AEROEL_FLUTTER;
+        if (!sr->skip_coalescence) {
+            s_ = aeroel__coal_rational(ae, &rt, f, sr->mach_from, mu, lu[0], fabs(lu[1]), res);
+            if (s_ == AEROEL_OK) res->path |= 2;
+            else if (s_ == 1)
+                s_ = aeroel__coalescence(ae, f.density, f.speed_of_sound, sr->mach_from, mu, lu[0],
+                                         fabs(lu[1]), res);
+            if (s_ != AEROEL_OK) goto done;
+        }
+        if (res->share[1] >= res->share[0] + res->share[2])
+            aeroel__set_code(res->code, res->coalescence ? "TD" : "PT");
+        else
+            aeroel__set_code(res->code, res->coalescence ? "BD" : "PB");
+    }
+done:
+    AEROEL_FREE(w);
+    aeroel_rational_free(&rt);
+    return s_;
+}
+
 /* Steady generalised aerodynamic stiffness per unit q_n at a Mach number:
  * the lag states at rest, W_gi = u_g / b_i, in the loads of Eq. 10-19. */
 static int aeroel__steady_aero(aeroel_aeroelastic *ae, const aeroel_flow *f, double *Ka)
@@ -6007,7 +7138,7 @@ static int aeroel__flutter_pk(aeroel_aeroelastic *ae, double density, double spe
     if (ae->wing.model == AEROEL_AERO_NONE)
         return aeroel__fail(&ae->error, AEROEL_ERR_VALUE, "ae.wing", "model", 1, ae->wing.model,
                             "the structure alone (AEROEL_AERO_NONE) has no flutter");
-    sr.mach_from = 0.05; sr.step = 0.05; sr.tol = 1e-4; sr.skip_coalescence = 1;
+    sr.mach_from = 0.05; sr.step = 0.05; sr.tol = 1e-4; sr.skip_coalescence = 1; sr.method = AEROEL_SEARCH_EIG;
     sr.mach_to = ae->wing.model == AEROEL_AERO_COMPRESSIBLE ? AEROEL_INDICIAL_MACH_MAX : 0.95;
     if (o) {
         if (o->mach_from != 0.0) sr.mach_from = o->mach_from;
