@@ -1780,8 +1780,8 @@ static void aeroel__dof_vectors(const aeroel_structure *st, double z, double *B,
 {
     double f[AEROEL_MAX_FUNCS], df[AEROEL_MAX_FUNCS], ddf[AEROEL_MAX_FUNCS];
     int n = st->nfun, k;
-    memset(B, 0, sizeof(double) * 4 * st->ndof);
-    memset(N, 0, sizeof(double) * 4 * st->ndof);
+    memset(B, 0, sizeof(double) * 4 * (size_t)st->ndof);
+    memset(N, 0, sizeof(double) * 4 * (size_t)st->ndof);
     aeroel_basis_eval(st->basis_v, n, st->length, z, f, df, ddf);
     for (k = 0; k < n; k++) {
         int r = st->off_v + k;
@@ -1849,7 +1849,7 @@ static int aeroel__structure_init(aeroel_structure *st, const aeroel_section *se
     st->basis_tx = AEROEL_BASIS_C0;
     st->basis_phi = s->a66 > 0.0 ? AEROEL_BASIS_C1 : AEROEL_BASIS_C0;
     nd = st->ndof;
-    nn = (size_t)nd * nd;
+    nn = (size_t)nd * (size_t)nd;
     nq = n + 4;                      /* integrands are polynomials of degree <= 2n + 2 */
     st->M = (double *)AEROEL_MALLOC(sizeof(double) * (5 * nn + 2 * (size_t)nq + 16 * (size_t)nd));
     if (!st->M) return AEROEL_ERR_NOMEM;
@@ -1891,7 +1891,7 @@ static int aeroel__structure_init(aeroel_structure *st, const aeroel_section *se
             for (i = 0; i < nd; i++)
                 for (j = 0; j < nd; j++) {
                     const double *bi = B + 4 * (size_t)i, *dj = DB + 4 * (size_t)j;
-                    Kp[(size_t)i * nd + j] += wq * (bi[0] * dj[0] + bi[1] * dj[1] + bi[2] * dj[2] + bi[3] * dj[3]);
+                    Kp[(size_t)i * (size_t)nd + (size_t)j] += wq * (bi[0] * dj[0] + bi[1] * dj[1] + bi[2] * dj[2] + bi[3] * dj[3]);
                 }
         }
         for (i = 0; i < nd; i++)
@@ -1903,15 +1903,15 @@ static int aeroel__structure_init(aeroel_structure *st, const aeroel_section *se
         for (i = 0; i < nd; i++)
             for (j = 0; j < nd; j++) {
                 const double *ni = N + 4 * (size_t)i, *rj = RN + 4 * (size_t)j;
-                st->M[(size_t)i * nd + j] += wq * (ni[0] * rj[0] + ni[1] * rj[1] + ni[2] * rj[2] + ni[3] * rj[3]);
+                st->M[(size_t)i * (size_t)nd + (size_t)j] += wq * (ni[0] * rj[0] + ni[1] * rj[1] + ni[2] * rj[2] + ni[3] * rj[3]);
             }
     }
-    for (i = 0; i < (int)nn; i++) st->K[i] = st->Kpart[i] + st->Kpart[nn + i] + st->Kpart[2 * nn + i];
+    for (i = 0; i < (int)nn; i++) st->K[i] = st->Kpart[i] + st->Kpart[nn + (size_t)i] + st->Kpart[2 * nn + (size_t)i];
     /* a section and length each within range can still combine into
        overflow (a33 / L^3 with L = 1e-300): refuse rather than hand back Inf */
     for (i = 0; i < (int)nn; i++)
         if (!aeroel__finite(st->M[i]) || !aeroel__finite(st->K[i]) || !aeroel__finite(st->Kpart[i]) ||
-            !aeroel__finite(st->Kpart[nn + i]) || !aeroel__finite(st->Kpart[2 * nn + i])) {
+            !aeroel__finite(st->Kpart[nn + (size_t)i]) || !aeroel__finite(st->Kpart[2 * nn + (size_t)i])) {
             aeroel_structure_free(st);
             return aeroel__fail(e, AEROEL_ERR_RANGE, NULL, "length", 1, length,
                                 "the mass or stiffness matrix overflows for this section and "
@@ -1966,13 +1966,13 @@ AEROEL_DEF int aeroel_structure_energy(const aeroel_structure *st, const double 
     size_t nn;
     if (!st || !q || !parts || !st->M) return AEROEL_ERR_NULL;
     nd = st->ndof;
-    nn = (size_t)nd * nd;
+    nn = (size_t)nd * (size_t)nd;
     for (p = 0; p < 3; p++) {
-        const double *Kp = st->Kpart + p * nn;
+        const double *Kp = st->Kpart + (size_t)p * nn;
         double e = 0.0;
         for (i = 0; i < nd; i++) {
             double r = 0.0;
-            for (j = 0; j < nd; j++) r += Kp[(size_t)i * nd + j] * q[j];
+            for (j = 0; j < nd; j++) r += Kp[(size_t)i * (size_t)nd + (size_t)j] * q[j];
             e += q[i] * r;
         }
         parts[p] = 0.5 * e;
@@ -2012,8 +2012,8 @@ AEROEL_DEF int aeroel_modes_compute(const aeroel_structure *st, aeroel_modes *md
     memset(md, 0, sizeof *md);
     if (!st || !st->M) return AEROEL_ERR_NULL;
     nd = st->ndof;
-    nn = (size_t)nd * nd;
-    md->omega = (double *)AEROEL_MALLOC(sizeof(double) * (nd + nn + 3 * (size_t)nd + 3 * nn + nd));
+    nn = (size_t)nd * (size_t)nd;
+    md->omega = (double *)AEROEL_MALLOC(sizeof(double) * ((size_t)nd + nn + 3 * (size_t)nd + 3 * nn + (size_t)nd));
     md->type = (int *)AEROEL_MALLOC(sizeof(int) * (size_t)nd);
     if (!md->omega || !md->type) { aeroel_modes_free(md); return AEROEL_ERR_NOMEM; }
     md->count = md->ndof = nd;
@@ -2029,29 +2029,29 @@ AEROEL_DEF int aeroel_modes_compute(const aeroel_structure *st, aeroel_modes *md
     memcpy(C, st->K, sizeof(double) * nn);
     for (j = 0; j < nd; j++)              /* forward substitution, column j */
         for (i = 0; i < nd; i++) {
-            double sacc = C[(size_t)i * nd + j];
-            for (k = 0; k < i; k++) sacc -= L[(size_t)i * nd + k] * C[(size_t)k * nd + j];
-            C[(size_t)i * nd + j] = sacc / L[(size_t)i * nd + i];
+            double sacc = C[(size_t)i * (size_t)nd + (size_t)j];
+            for (k = 0; k < i; k++) sacc -= L[(size_t)i * (size_t)nd + (size_t)k] * C[(size_t)k * (size_t)nd + (size_t)j];
+            C[(size_t)i * (size_t)nd + (size_t)j] = sacc / L[(size_t)i * (size_t)nd + (size_t)i];
         }
     for (i = 0; i < nd; i++)              /* rows: C <- C L^-T */
         for (j = 0; j < nd; j++) {
-            double sacc = C[(size_t)i * nd + j];
-            for (k = 0; k < j; k++) sacc -= C[(size_t)i * nd + k] * L[(size_t)j * nd + k];
-            C[(size_t)i * nd + j] = sacc / L[(size_t)j * nd + j];
+            double sacc = C[(size_t)i * (size_t)nd + (size_t)j];
+            for (k = 0; k < j; k++) sacc -= C[(size_t)i * (size_t)nd + (size_t)k] * L[(size_t)j * (size_t)nd + (size_t)k];
+            C[(size_t)i * (size_t)nd + (size_t)j] = sacc / L[(size_t)j * (size_t)nd + (size_t)j];
         }
     for (i = 0; i < nd; i++)              /* symmetrise the round-off */
         for (j = 0; j < i; j++) {
-            double m = 0.5 * (C[(size_t)i * nd + j] + C[(size_t)j * nd + i]);
-            C[(size_t)i * nd + j] = C[(size_t)j * nd + i] = m;
+            double m = 0.5 * (C[(size_t)i * (size_t)nd + (size_t)j] + C[(size_t)j * (size_t)nd + (size_t)i]);
+            C[(size_t)i * (size_t)nd + (size_t)j] = C[(size_t)j * (size_t)nd + (size_t)i] = m;
         }
     if ((status = aeroel_symeig(nd, C, nd, lam, Y, nd)) != AEROEL_OK) { aeroel_modes_free(md); return status; }
     /* x = L^-T y, column by column */
     for (r = 0; r < nd; r++) {
         x = md->shapes;
         for (i = nd - 1; i >= 0; i--) {
-            double sacc = Y[(size_t)i * nd + r];
-            for (k = i + 1; k < nd; k++) sacc -= L[(size_t)k * nd + i] * x[(size_t)k * nd + r];
-            x[(size_t)i * nd + r] = sacc / L[(size_t)i * nd + i];
+            double sacc = Y[(size_t)i * (size_t)nd + (size_t)r];
+            for (k = i + 1; k < nd; k++) sacc -= L[(size_t)k * (size_t)nd + (size_t)i] * x[(size_t)k * (size_t)nd + (size_t)r];
+            x[(size_t)i * (size_t)nd + (size_t)r] = sacc / L[(size_t)i * (size_t)nd + (size_t)i];
         }
     }
     for (r = 0; r < nd; r++) {
@@ -2059,7 +2059,7 @@ AEROEL_DEF int aeroel_modes_compute(const aeroel_structure *st, aeroel_modes *md
         int best = 0;
         if (!(lam[r] > 0.0)) { aeroel_modes_free(md); return AEROEL_ERR_SINGULAR; }
         md->omega[r] = sqrt(lam[r]);
-        for (i = 0; i < nd; i++) qv[i] = md->shapes[(size_t)i * nd + r];
+        for (i = 0; i < nd; i++) qv[i] = md->shapes[(size_t)i * (size_t)nd + (size_t)r];
         aeroel_structure_energy(st, qv, parts);
         tot = parts[0] + parts[1] + parts[2];
         for (k = 0; k < 3; k++) {
@@ -2070,7 +2070,7 @@ AEROEL_DEF int aeroel_modes_compute(const aeroel_structure *st, aeroel_modes *md
         /* sign: the dominant field's tip value positive */
         aeroel_structure_fields(st, qv, st->length, fld);
         if ((best == AEROEL_MODE_TORSION ? fld[3] : fld[0]) < 0.0)
-            for (i = 0; i < nd; i++) md->shapes[(size_t)i * nd + r] = -md->shapes[(size_t)i * nd + r];
+            for (i = 0; i < nd; i++) md->shapes[(size_t)i * (size_t)nd + (size_t)r] = -md->shapes[(size_t)i * (size_t)nd + (size_t)r];
     }
     return AEROEL_OK;
 }
@@ -2742,37 +2742,37 @@ static int aeroel__cx_solve(int n, aeroel__cx *A, int nr, aeroel__cx *B, double 
     int i, j, k, r;
     for (k = 0; k < n; k++) {
         int p = k;
-        double best = fabs(A[(size_t)k * n + k].re) + fabs(A[(size_t)k * n + k].im);
+        double best = fabs(A[(size_t)k * (size_t)n + (size_t)k].re) + fabs(A[(size_t)k * (size_t)n + (size_t)k].im);
         for (i = k + 1; i < n; i++) {
-            double v = fabs(A[(size_t)i * n + k].re) + fabs(A[(size_t)i * n + k].im);
+            double v = fabs(A[(size_t)i * (size_t)n + (size_t)k].re) + fabs(A[(size_t)i * (size_t)n + (size_t)k].im);
             if (v > best) { best = v; p = i; }
         }
         if (pmin > 0.0 && best < pmin) {
-            A[(size_t)p * n + k] = aeroel__cxv(pmin, 0.0);
+            A[(size_t)p * (size_t)n + (size_t)k] = aeroel__cxv(pmin, 0.0);
             best = pmin;
         }
         if (!(best > 0.0) || !aeroel__finite(best)) return AEROEL_ERR_SINGULAR;
         if (p != k) {
             for (j = 0; j < n; j++) {
-                aeroel__cx t = A[(size_t)k * n + j]; A[(size_t)k * n + j] = A[(size_t)p * n + j]; A[(size_t)p * n + j] = t;
+                aeroel__cx t = A[(size_t)k * (size_t)n + (size_t)j]; A[(size_t)k * (size_t)n + (size_t)j] = A[(size_t)p * (size_t)n + (size_t)j]; A[(size_t)p * (size_t)n + (size_t)j] = t;
             }
             for (r = 0; r < nr; r++) {
-                aeroel__cx t = B[(size_t)k * nr + r]; B[(size_t)k * nr + r] = B[(size_t)p * nr + r]; B[(size_t)p * nr + r] = t;
+                aeroel__cx t = B[(size_t)k * (size_t)nr + (size_t)r]; B[(size_t)k * (size_t)nr + (size_t)r] = B[(size_t)p * (size_t)nr + (size_t)r]; B[(size_t)p * (size_t)nr + (size_t)r] = t;
             }
         }
         for (i = k + 1; i < n; i++) {
-            aeroel__cx f = aeroel__cxdiv(A[(size_t)i * n + k], A[(size_t)k * n + k]);
+            aeroel__cx f = aeroel__cxdiv(A[(size_t)i * (size_t)n + (size_t)k], A[(size_t)k * (size_t)n + (size_t)k]);
             for (j = k + 1; j < n; j++)
-                A[(size_t)i * n + j] = aeroel__cxsub(A[(size_t)i * n + j], aeroel__cxmul(f, A[(size_t)k * n + j]));
+                A[(size_t)i * (size_t)n + (size_t)j] = aeroel__cxsub(A[(size_t)i * (size_t)n + (size_t)j], aeroel__cxmul(f, A[(size_t)k * (size_t)n + (size_t)j]));
             for (r = 0; r < nr; r++)
-                B[(size_t)i * nr + r] = aeroel__cxsub(B[(size_t)i * nr + r], aeroel__cxmul(f, B[(size_t)k * nr + r]));
+                B[(size_t)i * (size_t)nr + (size_t)r] = aeroel__cxsub(B[(size_t)i * (size_t)nr + (size_t)r], aeroel__cxmul(f, B[(size_t)k * (size_t)nr + (size_t)r]));
         }
     }
     for (i = n - 1; i >= 0; i--)
         for (r = 0; r < nr; r++) {
-            aeroel__cx s = B[(size_t)i * nr + r];
-            for (j = i + 1; j < n; j++) s = aeroel__cxsub(s, aeroel__cxmul(A[(size_t)i * n + j], B[(size_t)j * nr + r]));
-            B[(size_t)i * nr + r] = aeroel__cxdiv(s, A[(size_t)i * n + i]);
+            aeroel__cx s = B[(size_t)i * (size_t)nr + (size_t)r];
+            for (j = i + 1; j < n; j++) s = aeroel__cxsub(s, aeroel__cxmul(A[(size_t)i * (size_t)n + (size_t)j], B[(size_t)j * (size_t)nr + (size_t)r]));
+            B[(size_t)i * (size_t)nr + (size_t)r] = aeroel__cxdiv(s, A[(size_t)i * (size_t)n + (size_t)i]);
         }
     return AEROEL_OK;
 }
@@ -2815,9 +2815,9 @@ static int aeroel__possio_solve(double mach, double k, int nterms, aeroel__cx re
     }
     if (N < 2 || N > AEROEL_POSSIO_MAX_TERMS) return AEROEL_ERR_SIZE;
     nq = 2 * N + 8;
-    A = (aeroel__cx *)AEROEL_MALLOC(sizeof(aeroel__cx) * ((size_t)N * N + 2 * (size_t)N) + sizeof(double) * 2 * nq);
+    A = (aeroel__cx *)AEROEL_MALLOC(sizeof(aeroel__cx) * ((size_t)N * (size_t)N + 2 * (size_t)N) + sizeof(double) * 2 * (size_t)nq);
     if (!A) return AEROEL_ERR_NOMEM;
-    B = A + (size_t)N * N;
+    B = A + (size_t)N * (size_t)N;
     ug = (double *)(B + 2 * (size_t)N);
     uw = ug + nq;
     aeroel__possio_setup(&p, mach, k);
@@ -2825,7 +2825,7 @@ static int aeroel__possio_solve(double mach, double k, int nterms, aeroel__cx re
     for (q = 0; q < nq; q++) { ug[q] = 0.5 * (1.0 - ug[q]); uw[q] *= 0.5; }   /* ascending on [0, 1] */
     for (j = 0; j < N; j++) {
         double ph = 2.0 * AEROEL__PI * (j + 1) / (2.0 * N + 1.0);
-        aeroel__cx *row = A + (size_t)j * N;
+        aeroel__cx *row = A + (size_t)j * (size_t)N;
         row[0] = aeroel__cxv(-0.5 * p.beta, 0.0);
         for (n = 1; n < N; n++) row[n] = aeroel__cxv(0.5 * p.beta * cos(n * ph), 0.0);
         B[2 * (size_t)j] = aeroel__cxv(1.0, 0.0);
@@ -3143,8 +3143,8 @@ static int aeroel__load_coeffs(const aeroel_wing *w, double length, const aeroel
  *   scratch: M, K, C (ndof^2 each), E (ndof x nlagstate), rhs (ndof x nstate) */
 static size_t aeroel__ae_mem(int nd, int nl, int nls, int ns)
 {
-    return (size_t)8 * nd * nd + (size_t)4 * nd * nl + (size_t)3 * nd * nd +
-           (size_t)nd * nls + (size_t)nd * ns;
+    return (size_t)8 * (size_t)nd * (size_t)nd + (size_t)4 * (size_t)nd * (size_t)nl + (size_t)3 * (size_t)nd * (size_t)nd +
+           (size_t)nd * (size_t)nls + (size_t)nd * (size_t)ns;
 }
 
 AEROEL_DEF void aeroel_aeroelastic_free(aeroel_aeroelastic *ae)
@@ -3204,7 +3204,7 @@ static int aeroel__aeroelastic_init(aeroel_aeroelastic *ae, const aeroel_structu
     ae->mem = (double *)AEROEL_MALLOC(sizeof(double) * (aeroel__ae_mem(nd, nl, nls, ae->nstate) +
                                                         2 * (size_t)nq));
     if (!ae->mem) return AEROEL_ERR_NOMEM;
-    memset(ae->mem, 0, sizeof(double) * ((size_t)8 * nd * nd + (size_t)4 * nd * nl));
+    memset(ae->mem, 0, sizeof(double) * ((size_t)8 * (size_t)nd * (size_t)nd + (size_t)4 * (size_t)nd * (size_t)nl));
     xg = ae->mem + aeroel__ae_mem(nd, nl, nls, ae->nstate);
     wg = xg + nq;
     aeroel__gauss_legendre(nq, xg, wg);
@@ -3213,7 +3213,7 @@ static int aeroel__aeroelastic_init(aeroel_aeroelastic *ae, const aeroel_structu
         double ch[4 * 3 * AEROEL_MAX_FUNCS];     /* channel values per dof */
         double f[AEROEL_MAX_FUNCS] = {0}, df[AEROEL_MAX_FUNCS] = {0};
         int k, n = st->nfun;
-        memset(ch, 0, sizeof(double) * 4 * nd);
+        memset(ch, 0, sizeof(double) * 4 * (size_t)nd);
         aeroel_basis_eval(st->basis_v, n, st->length, z, f, df, NULL);
         for (k = 0; k < n; k++) {
             ch[4 * (st->off_v + k) + AEROEL__CV] = f[k];
@@ -3229,20 +3229,20 @@ static int aeroel__aeroelastic_init(aeroel_aeroelastic *ae, const aeroel_structu
         for (t = 0; t < 2; t++) {
             int tc = t == 0 ? AEROEL__CV : AEROEL__CP;
             for (c = 0; c < nchan; c++) {
-                double *S = ae->mem + (size_t)(t * 4 + c) * nd * nd;
+                double *S = ae->mem + (size_t)(t * 4 + c) * (size_t)nd * (size_t)nd;
                 for (i = 0; i < nd; i++) {
                     double ti = ch[4 * i + tc] * wq;
                     if (ti == 0.0) continue;
-                    for (j = 0; j < nd; j++) S[(size_t)i * nd + j] += ti * ch[4 * j + c];
+                    for (j = 0; j < nd; j++) S[(size_t)i * (size_t)nd + (size_t)j] += ti * ch[4 * j + c];
                 }
             }
         }
         for (c = 0; c < nchan; c++) {
-            double *P = ae->mem + (size_t)8 * nd * nd + (size_t)c * nd * nl;
+            double *P = ae->mem + (size_t)8 * (size_t)nd * (size_t)nd + (size_t)c * (size_t)nd * (size_t)nl;
             for (i = 0; i < nd; i++) {
                 double vi = ch[4 * i + c] * wq;
                 if (vi == 0.0) continue;
-                for (m = 0; m < nl; m++) P[(size_t)i * nl + m] += vi * Pl[m];
+                for (m = 0; m < nl; m++) P[(size_t)i * (size_t)nl + (size_t)m] += vi * Pl[m];
             }
         }
     }
@@ -3386,20 +3386,20 @@ static void aeroel__chol_solve(int nd, const double *L, double *R, int nc, int l
 {
     int i, j, k;
     for (i = 0; i < nd; i++) {
-        double *ri = R + (size_t)i * ldr, lii = L[(size_t)i * nd + i];
+        double *ri = R + (size_t)i * (size_t)ldr, lii = L[(size_t)i * (size_t)nd + (size_t)i];
         for (k = 0; k < i; k++) {
-            double lik = L[(size_t)i * nd + k];
-            const double *rk = R + (size_t)k * ldr;
+            double lik = L[(size_t)i * (size_t)nd + (size_t)k];
+            const double *rk = R + (size_t)k * (size_t)ldr;
             if (lik != 0.0)
                 for (j = 0; j < nc; j++) ri[j] -= lik * rk[j];
         }
         for (j = 0; j < nc; j++) ri[j] /= lii;
     }
     for (i = nd - 1; i >= 0; i--) {
-        double *ri = R + (size_t)i * ldr, lii = L[(size_t)i * nd + i];
+        double *ri = R + (size_t)i * (size_t)ldr, lii = L[(size_t)i * (size_t)nd + (size_t)i];
         for (k = i + 1; k < nd; k++) {
-            double lki = L[(size_t)k * nd + i];
-            const double *rk = R + (size_t)k * ldr;
+            double lki = L[(size_t)k * (size_t)nd + (size_t)i];
+            const double *rk = R + (size_t)k * (size_t)ldr;
             if (lki != 0.0)
                 for (j = 0; j < nc; j++) ri[j] -= lki * rk[j];
         }
@@ -3430,7 +3430,7 @@ static void aeroel__tip_damping(const aeroel_structure *st, const aeroel__loads 
             for (i = 0; i < nd; i++) {
                 double gi = ld->tip[t][c] * Nt[t][i];
                 if (gi != 0.0)
-                    for (j = 0; j < nd; j++) C[(size_t)i * nd + j] -= gi * Nt[c][j];
+                    for (j = 0; j < nd; j++) C[(size_t)i * (size_t)nd + (size_t)j] -= gi * Nt[c][j];
             }
 }
 
@@ -3458,14 +3458,14 @@ static int aeroel__state_matrix(aeroel_aeroelastic *ae, const aeroel_flow *flow,
     if (ld.nlag != ae->nlag) return AEROEL_ERR_RANGE;
     st = ae->st;
     nd = ae->ndof; nl = ae->nleg; ns = ae->nstate; nls = ns - 2 * nd;
-    nn = (size_t)nd * nd;
+    nn = (size_t)nd * (size_t)nd;
     S = ae->mem;
     P = S + 8 * nn;
-    Mt = P + (size_t)4 * nd * nl;
+    Mt = P + (size_t)4 * (size_t)nd * (size_t)nl;
     Kt = Mt + nn;
     Ct = Kt + nn;
     E = Ct + nn;
-    R = E + (size_t)nd * nls;
+    R = E + (size_t)nd * (size_t)nls;
     memcpy(Mt, st->M, sizeof(double) * nn);
     memcpy(Kt, st->K, sizeof(double) * nn);
     memset(Ct, 0, sizeof(double) * nn);
@@ -3486,38 +3486,38 @@ static int aeroel__state_matrix(aeroel_aeroelastic *ae, const aeroel_flow *flow,
         for (g = 0; g < ld.ninput; g++)
             for (k = 0; k < ld.nlag; k++)
                 for (m = 0; m < nl; m++)
-                    E[(size_t)j * nls + (size_t)(g * ld.nlag + k) * nl + m] =
-                        ld.e[0][g][k] * P[(size_t)AEROEL__CV * nd * nl + (size_t)j * nl + m] +
-                        ld.e[1][g][k] * P[(size_t)AEROEL__CP * nd * nl + (size_t)j * nl + m];
+                    E[(size_t)j * (size_t)nls + (size_t)(g * ld.nlag + k) * (size_t)nl + (size_t)m] =
+                        ld.e[0][g][k] * P[(size_t)AEROEL__CV * (size_t)nd * (size_t)nl + (size_t)j * (size_t)nl + (size_t)m] +
+                        ld.e[1][g][k] * P[(size_t)AEROEL__CP * (size_t)nd * (size_t)nl + (size_t)j * (size_t)nl + (size_t)m];
     /* the structural rows: R = M^-1 [-K, -C, E] */
     for (i = 0; i < nd; i++) {
-        double *ri = R + (size_t)i * ns;
+        double *ri = R + (size_t)i * (size_t)ns;
         for (j = 0; j < nd; j++) {
-            ri[j] = -Kt[(size_t)i * nd + j];
-            ri[nd + j] = -Ct[(size_t)i * nd + j];
+            ri[j] = -Kt[(size_t)i * (size_t)nd + (size_t)j];
+            ri[nd + j] = -Ct[(size_t)i * (size_t)nd + (size_t)j];
         }
-        for (j = 0; j < nls; j++) ri[2 * nd + j] = E[(size_t)i * nls + j];
+        for (j = 0; j < nls; j++) ri[2 * nd + j] = E[(size_t)i * (size_t)nls + (size_t)j];
     }
     if (aeroel_cholesky(nd, Mt, nd) != AEROEL_OK) return AEROEL_ERR_SINGULAR;
     aeroel__chol_solve(nd, Mt, R, ns, ns);
-    for (i = 0; i < ns; i++) memset(A + (size_t)i * lda, 0, sizeof(double) * ns);
+    for (i = 0; i < ns; i++) memset(A + (size_t)i * (size_t)lda, 0, sizeof(double) * (size_t)ns);
     for (i = 0; i < nd; i++) {
-        A[(size_t)i * lda + nd + i] = 1.0;
-        memcpy(A + (size_t)(nd + i) * lda, R + (size_t)i * ns, sizeof(double) * ns);
+        A[(size_t)i * (size_t)lda + (size_t)nd + (size_t)i] = 1.0;
+        memcpy(A + (size_t)(nd + i) * (size_t)lda, R + (size_t)i * (size_t)ns, sizeof(double) * (size_t)ns);
     }
     /* lag rows */
     for (g = 0; g < ld.ninput; g++)
         for (k = 0; k < ld.nlag; k++)
             for (m = 0; m < nl; m++) {
-                double *row = A + (size_t)(2 * nd + (g * ld.nlag + k) * nl + m) * lda;
+                double *row = A + (size_t)(2 * nd + (g * ld.nlag + k) * nl + m) * (size_t)lda;
                 double sc = aeroel__lag_in(&ld, k) ? ld.rate * (2.0 * m + 1.0) / st->length : 0.0;
                 for (c = 0; c < 4; c++) {
-                    const double *Pc = P + (size_t)c * nd * nl;
+                    const double *Pc = P + (size_t)c * (size_t)nd * (size_t)nl;
                     double ku = ld.ku[g][c] * sc, du = ld.du[g][c] * sc;
                     if (ku != 0.0)
-                        for (j = 0; j < nd; j++) row[j] += ku * Pc[(size_t)j * nl + m];
+                        for (j = 0; j < nd; j++) row[j] += ku * Pc[(size_t)j * (size_t)nl + (size_t)m];
                     if (du != 0.0)
-                        for (j = 0; j < nd; j++) row[nd + j] += du * Pc[(size_t)j * nl + m];
+                        for (j = 0; j < nd; j++) row[nd + j] += du * Pc[(size_t)j * (size_t)nl + (size_t)m];
                 }
                 row[2 * nd + (g * ld.nlag + k) * nl + m] = -ld.rate * ld.pole[k];
                 if (ld.cpl[k] != 0.0)
@@ -3527,7 +3527,7 @@ static int aeroel__state_matrix(aeroel_aeroelastic *ae, const aeroel_flow *flow,
        of sound of 1e300, a subnormal Mach number): refuse, as the header says */
     for (i = 0; i < ns; i++)
         for (j = 0; j < ns; j++)
-            if (!aeroel__finite(A[(size_t)i * lda + j]))
+            if (!aeroel__finite(A[(size_t)i * (size_t)lda + (size_t)j]))
                 return aeroel__fail(&ae->error, AEROEL_ERR_RANGE, NULL, "flow", 0, 0.0,
                                     "the state matrix overflows for this flow and wing "
                                     "(dynamic pressure or U / b out of range)");
@@ -3561,13 +3561,13 @@ typedef struct aeroel__ratp {
 
 static void aeroel__rat_ptrs(const aeroel_rational *rt, aeroel__ratp *p)
 {
-    size_t n2 = (size_t)rt->ndof * rt->ndof, P = (size_t)rt->maxpole, n = (size_t)rt->ndof;
+    size_t n2 = (size_t)rt->ndof * (size_t)rt->ndof, P = (size_t)rt->maxpole, n = (size_t)rt->ndof;
     p->Nr = rt->HC + 2 * n2 * P;
     p->Ni = p->Nr + n2 * P;
     p->T0 = p->Ni + n2 * P;
     p->nrm = p->T0 + n2;
     p->A = p->nrm + 2 * P + 3;
-    p->T = p->A + (size_t)rt->nstate * rt->nstate;
+    p->T = p->A + (size_t)rt->nstate * (size_t)rt->nstate;
     p->F = p->T + 2 * n2;
     p->LU = p->F + 2 * n2;
     p->v0 = p->LU + 2 * n2;
@@ -3612,13 +3612,13 @@ AEROEL_DEF int aeroel_rational_init(aeroel_rational *rt, const aeroel_aeroelasti
 static void aeroel__rat_outer(int nd, const double *A, int lda, int s, int r, double c, double *HK,
                               double *HC, int part)
 {
-    const double *fr = A + (size_t)r * lda;
+    const double *fr = A + (size_t)r * (size_t)lda;
     int i, j, any = 0;
     for (j = 0; j < 2 * nd && !any; j++) any = fr[j] != 0.0;
     if (!any) return;
     for (i = 0; i < nd; i++) {
-        double e = c * A[(size_t)(nd + i) * lda + s];
-        double *hk = HK + 2 * (size_t)i * nd + part, *hc = HC + 2 * (size_t)i * nd + part;
+        double e = c * A[(size_t)(nd + i) * (size_t)lda + (size_t)s];
+        double *hk = HK + 2 * (size_t)i * (size_t)nd + part, *hc = HC + 2 * (size_t)i * (size_t)nd + part;
         if (e == 0.0) continue;
         for (j = 0; j < nd; j++) {
             hk[2 * j] += e * fr[j];
@@ -3665,20 +3665,20 @@ AEROEL_DEF int aeroel_rational_form(aeroel_rational *rt, aeroel_aeroelastic *ae,
     aeroel__rat_ptrs(rt, &p);
     A = p.A;
     nd = ae->ndof; nl = ae->nleg; ns = ae->nstate; nlag = ae->nlag; ninput = ae->ninput;
-    n2 = (size_t)nd * nd;
+    n2 = (size_t)nd * (size_t)nd;
     if ((s_ = aeroel_state_matrix(ae, flow, A, ns)) != AEROEL_OK) return s_;
     for (i = 0; i < nd; i++)
         for (j = 0; j < nd; j++) {
-            rt->RK[(size_t)i * nd + j] = A[(size_t)(nd + i) * ns + j];
-            rt->RC[(size_t)i * nd + j] = A[(size_t)(nd + i) * ns + nd + j];
+            rt->RK[(size_t)i * (size_t)nd + (size_t)j] = A[(size_t)(nd + i) * (size_t)ns + (size_t)j];
+            rt->RC[(size_t)i * (size_t)nd + (size_t)j] = A[(size_t)(nd + i) * (size_t)ns + (size_t)nd + (size_t)j];
         }
-    memset(rt->HK, 0, sizeof(double) * 4 * n2 * rt->maxpole);
+    memset(rt->HK, 0, sizeof(double) * 4 * n2 * (size_t)rt->maxpole);
     for (k = 0; k < nlag; k++) {
-        int c0 = 2 * nd + k * nl, pair = k + 1 < nlag && A[(size_t)c0 * ns + c0 + nl] != 0.0;
-        double dr = A[(size_t)c0 * ns + c0], di = pair ? A[(size_t)c0 * ns + c0 + nl] : 0.0;
+        int c0 = 2 * nd + k * nl, pair = k + 1 < nlag && A[(size_t)c0 * (size_t)ns + (size_t)c0 + (size_t)nl] != 0.0;
+        double dr = A[(size_t)c0 * (size_t)ns + (size_t)c0], di = pair ? A[(size_t)c0 * (size_t)ns + (size_t)c0 + (size_t)nl] : 0.0;
         double *HK, *HC;
-        if (pair && !(di > 0.0 && A[(size_t)(c0 + nl) * ns + c0] == -di &&
-                      A[(size_t)(c0 + nl) * ns + c0 + nl] == dr))
+        if (pair && !(di > 0.0 && A[(size_t)(c0 + nl) * (size_t)ns + (size_t)c0] == -di &&
+                      A[(size_t)(c0 + nl) * (size_t)ns + (size_t)c0 + (size_t)nl] == dr))
             return AEROEL_ERR_RANGE;    /* not the block of an oscillating pair */
         for (g = 0; g < rt->npole; g++)  /* an equal pole is merged */
             if (rt->pole[2 * g] == dr && rt->pole[2 * g + 1] == di) break;
@@ -3687,8 +3687,8 @@ AEROEL_DEF int aeroel_rational_form(aeroel_rational *rt, aeroel_aeroelastic *ae,
             rt->pole[2 * g] = dr; rt->pole[2 * g + 1] = di;
             rt->npole++;
         }
-        HK = rt->HK + 2 * n2 * g;
-        HC = rt->HC + 2 * n2 * g;
+        HK = rt->HK + 2 * n2 * (size_t)g;
+        HC = rt->HC + 2 * n2 * (size_t)g;
         for (i = 0; i < ninput; i++)
             for (m = 0; m < nl; m++) {
                 int c = 2 * nd + (i * nlag + k) * nl + m, s = c + nl;
@@ -3706,9 +3706,9 @@ AEROEL_DEF int aeroel_rational_form(aeroel_rational *rt, aeroel_aeroelastic *ae,
     /* residues, T0, norms */
     memcpy(p.T0, rt->RK, sizeof(double) * n2);
     for (g = 0; g < rt->npole; g++) {
-        const double *HK = rt->HK + 2 * n2 * g, *HC = rt->HC + 2 * n2 * g;
+        const double *HK = rt->HK + 2 * n2 * (size_t)g, *HC = rt->HC + 2 * n2 * (size_t)g;
         double dr = rt->pole[2 * g], di = rt->pole[2 * g + 1], w = di != 0.0 ? 2.0 : 1.0;
-        double *Nr = p.Nr + n2 * g, *Ni = p.Ni + n2 * g;
+        double *Nr = p.Nr + n2 * (size_t)g, *Ni = p.Ni + n2 * (size_t)g;
         size_t e;
         for (e = 0; e < n2; e++) {
             Nr[e] = HK[2 * e] + dr * HC[2 * e] - di * HC[2 * e + 1];
@@ -3723,7 +3723,7 @@ AEROEL_DEF int aeroel_rational_form(aeroel_rational *rt, aeroel_aeroelastic *ae,
     {
         double dmin = INFINITY;
         for (i = 0; i < nd; i++) {
-            double d = fabs(rt->RK[(size_t)i * nd + i]);
+            double d = fabs(rt->RK[(size_t)i * (size_t)nd + (size_t)i]);
             if (d > 0.0 && d < dmin) dmin = d;
         }
         p.nrm[2 * rt->maxpole + 2] = dmin < INFINITY ? 1e-3 * sqrt(dmin) : 1.0;
@@ -3744,7 +3744,7 @@ static void aeroel__rat_eval(const aeroel_rational *rt, const aeroel__ratp *p, d
                              double *T, double *F)
 {
     int nd = rt->ndof, g, i;
-    size_t n2 = (size_t)nd * nd, e;
+    size_t n2 = (size_t)nd * (size_t)nd, e;
     if (T)
         for (e = 0; e < n2; e++) {
             T[2 * e] = rt->RK[e] + lr * rt->RC[e];
@@ -3753,13 +3753,13 @@ static void aeroel__rat_eval(const aeroel_rational *rt, const aeroel__ratp *p, d
     if (F)
         for (e = 0; e < n2; e++) { F[2 * e] = rt->RC[e]; F[2 * e + 1] = 0.0; }
     for (i = 0; i < nd; i++) {
-        e = (size_t)i * nd + i;
+        e = (size_t)i * (size_t)nd + (size_t)i;
         if (T) { T[2 * e] -= lr * lr - li * li; T[2 * e + 1] -= 2.0 * lr * li; }
         if (F) { F[2 * e] -= 2.0 * lr; F[2 * e + 1] -= 2.0 * li; }
     }
     for (g = 0; g < rt->npole; g++) {
-        const double *Nr = p->Nr + n2 * g, *Ni = p->Ni + n2 * g;
-        const double *HK = rt->HK + 2 * n2 * g, *HC = rt->HC + 2 * n2 * g;
+        const double *Nr = p->Nr + n2 * (size_t)g, *Ni = p->Ni + n2 * (size_t)g;
+        const double *HK = rt->HK + 2 * n2 * (size_t)g, *HC = rt->HC + 2 * n2 * (size_t)g;
         double dr = rt->pole[2 * g], di = rt->pole[2 * g + 1];
         /* c1 = 1 / (lambda - d), c2 = 1 / (lambda - conj d) */
         double ar = lr - dr, ai = li - di, q = ar * ar + ai * ai;
@@ -3825,22 +3825,22 @@ static void aeroel__clu(int n, double *a, int *piv)
         double best = -1.0, pr, pi, q, ir, ii;
         int pk = k;
         for (i = k; i < n; i++) {
-            double v = fabs(a[2 * ((size_t)i * n + k)]) + fabs(a[2 * ((size_t)i * n + k) + 1]);
+            double v = fabs(a[2 * ((size_t)i * (size_t)n + (size_t)k)]) + fabs(a[2 * ((size_t)i * (size_t)n + (size_t)k) + 1]);
             if (v > best) { best = v; pk = i; }
         }
         piv[k] = pk;
         if (pk != k)
             for (j = 0; j < 2 * n; j++) {
-                double t = a[2 * (size_t)k * n + j];
-                a[2 * (size_t)k * n + j] = a[2 * (size_t)pk * n + j];
-                a[2 * (size_t)pk * n + j] = t;
+                double t = a[2 * (size_t)k * (size_t)n + (size_t)j];
+                a[2 * (size_t)k * (size_t)n + (size_t)j] = a[2 * (size_t)pk * (size_t)n + (size_t)j];
+                a[2 * (size_t)pk * (size_t)n + (size_t)j] = t;
             }
-        pr = a[2 * ((size_t)k * n + k)]; pi = a[2 * ((size_t)k * n + k) + 1];
-        if (pr == 0.0 && pi == 0.0) { pr = a[2 * ((size_t)k * n + k)] = tiny; }
+        pr = a[2 * ((size_t)k * (size_t)n + (size_t)k)]; pi = a[2 * ((size_t)k * (size_t)n + (size_t)k) + 1];
+        if (pr == 0.0 && pi == 0.0) { pr = a[2 * ((size_t)k * (size_t)n + (size_t)k)] = tiny; }
         q = pr * pr + pi * pi;
         ir = pr / q; ii = -pi / q;
         for (i = k + 1; i < n; i++) {
-            double *ri = a + 2 * (size_t)i * n, *rk = a + 2 * (size_t)k * n;
+            double *ri = a + 2 * (size_t)i * (size_t)n, *rk = a + 2 * (size_t)k * (size_t)n;
             double lr = ri[2 * k] * ir - ri[2 * k + 1] * ii, li = ri[2 * k] * ii + ri[2 * k + 1] * ir;
             ri[2 * k] = lr; ri[2 * k + 1] = li;
             if (lr == 0.0 && li == 0.0) continue;
@@ -3864,7 +3864,7 @@ static void aeroel__clu_solve(int n, const double *a, const int *piv, double *b,
                 b[2 * piv[k]] = t0; b[2 * piv[k] + 1] = t1;
             }
         for (i = 1; i < n; i++) {
-            const double *ri = a + 2 * (size_t)i * n;
+            const double *ri = a + 2 * (size_t)i * (size_t)n;
             double sr = b[2 * i], si = b[2 * i + 1];
             for (k = 0; k < i; k++) {
                 sr -= ri[2 * k] * b[2 * k] - ri[2 * k + 1] * b[2 * k + 1];
@@ -3873,7 +3873,7 @@ static void aeroel__clu_solve(int n, const double *a, const int *piv, double *b,
             b[2 * i] = sr; b[2 * i + 1] = si;
         }
         for (i = n - 1; i >= 0; i--) {
-            const double *ri = a + 2 * (size_t)i * n;
+            const double *ri = a + 2 * (size_t)i * (size_t)n;
             double sr = b[2 * i], si = b[2 * i + 1], ur = ri[2 * i], ui = ri[2 * i + 1], q = ur * ur + ui * ui;
             for (k = i + 1; k < n; k++) {
                 sr -= ri[2 * k] * b[2 * k] - ri[2 * k + 1] * b[2 * k + 1];
@@ -3886,13 +3886,13 @@ static void aeroel__clu_solve(int n, const double *a, const int *piv, double *b,
     }
     /* U^H z = b, then L^H w = z, then undo the row swaps in reverse */
     for (i = 0; i < n; i++) {
-        double sr = b[2 * i], si = b[2 * i + 1], ur = a[2 * ((size_t)i * n + i)], ui = -a[2 * ((size_t)i * n + i) + 1];
+        double sr = b[2 * i], si = b[2 * i + 1], ur = a[2 * ((size_t)i * (size_t)n + (size_t)i)], ui = -a[2 * ((size_t)i * (size_t)n + (size_t)i) + 1];
         double q = ur * ur + ui * ui;
         b[2 * i] = (sr * ur + si * ui) / q;
         b[2 * i + 1] = (si * ur - sr * ui) / q;
         sr = b[2 * i]; si = b[2 * i + 1];
         for (k = i + 1; k < n; k++) {          /* b_k -= conj(U_ik) z_i */
-            double cr = a[2 * ((size_t)i * n + k)], ci = -a[2 * ((size_t)i * n + k) + 1];
+            double cr = a[2 * ((size_t)i * (size_t)n + (size_t)k)], ci = -a[2 * ((size_t)i * (size_t)n + (size_t)k) + 1];
             b[2 * k] -= cr * sr - ci * si;
             b[2 * k + 1] -= cr * si + ci * sr;
         }
@@ -3900,7 +3900,7 @@ static void aeroel__clu_solve(int n, const double *a, const int *piv, double *b,
     for (i = n - 1; i >= 0; i--) {
         double sr = b[2 * i], si = b[2 * i + 1];
         for (k = i + 1; k < n; k++) {          /* w_i -= conj(L_ki) w_k */
-            double cr = a[2 * ((size_t)k * n + i)], ci = -a[2 * ((size_t)k * n + i) + 1];
+            double cr = a[2 * ((size_t)k * (size_t)n + (size_t)i)], ci = -a[2 * ((size_t)k * (size_t)n + (size_t)i) + 1];
             sr -= cr * b[2 * k] - ci * b[2 * k + 1];
             si -= cr * b[2 * k + 1] + ci * b[2 * k];
         }
@@ -3919,7 +3919,7 @@ static void aeroel__cmatvec(int n, const double *M, const double *x, double *y)
 {
     int i, j;
     for (i = 0; i < n; i++) {
-        const double *r = M + 2 * (size_t)i * n;
+        const double *r = M + 2 * (size_t)i * (size_t)n;
         double sr = 0.0, si = 0.0;
         for (j = 0; j < n; j++) {
             sr += r[2 * j] * x[2 * j] - r[2 * j + 1] * x[2 * j + 1];
@@ -3999,7 +3999,7 @@ static int aeroel__rat_newton(aeroel_rational *rt, double lambda[2], double rtol
     if (rtol == 0.0) rtol = 1e-12;
     aeroel__rat_ptrs(rt, &p);
     n = rt->ndof;
-    n2 = (size_t)n * n;
+    n2 = (size_t)n * (size_t)n;
     w0 = p.nrm[2 * rt->maxpole + 2];
     lr = lambda[0]; li = lambda[1];
     for (i = 0; i < 2 * n; i++) {
@@ -4020,7 +4020,7 @@ static int aeroel__rat_newton(aeroel_rational *rt, double lambda[2], double rtol
         }
         if (it == 0) {
             aeroel__cnormalise(n, x);
-            memcpy(p.v0, x, sizeof(double) * 2 * n);
+            memcpy(p.v0, x, sizeof(double) * 2 * (size_t)n);
         }
         aeroel__cmatvec(n, p.F, x, p.v1);
         aeroel__clu_solve(n, p.LU, rt->piv, p.v1, 0);
@@ -4054,7 +4054,7 @@ static int aeroel__rat_newton(aeroel_rational *rt, double lambda[2], double rtol
             lr -= dr; li -= di;
             d = hypot(dr, di);
         }
-        memcpy(x, p.v1, sizeof(double) * 2 * n);
+        memcpy(x, p.v1, sizeof(double) * 2 * (size_t)n);
         aeroel__cscale(n, x, yr, yi);
         if (!aeroel__finite(lr) || !aeroel__finite(li)) return AEROEL_ERR_NOCONV;
         sc = hypot(lr, li);
@@ -4075,10 +4075,10 @@ static int aeroel__rat_newton(aeroel_rational *rt, double lambda[2], double rtol
         aeroel__cmatvec(n, p.F, x, p.v1);
         aeroel__clu_solve(n, p.LU, rt->piv, p.v1, 0);
         for (i = 0; i < 2 * n; i++) if (!aeroel__finite(p.v1[i])) return AEROEL_ERR_NOCONV;
-        memcpy(x, p.v1, sizeof(double) * 2 * n);
+        memcpy(x, p.v1, sizeof(double) * 2 * (size_t)n);
         aeroel__cnormalise(n, x);
         if (y) {
-            memcpy(y, x, sizeof(double) * 2 * n);
+            memcpy(y, x, sizeof(double) * 2 * (size_t)n);
             aeroel__clu_solve(n, p.LU, rt->piv, y, 1);
             aeroel__cmatvec(n, p.F, x, p.v1);
             aeroel__cdot(n, y, p.v1, &tr, &ti);       /* y^H F x */
@@ -4114,18 +4114,18 @@ AEROEL_DEF int aeroel_cholesky(int n, double *a, int lda)
     if (!a) return AEROEL_ERR_NULL;
     if (n < 1 || lda < n) return AEROEL_ERR_SIZE;
     for (j = 0; j < n; j++) {
-        double d = a[(size_t)j * lda + j], d0 = d;
+        double d = a[(size_t)j * (size_t)lda + (size_t)j], d0 = d;
         if (!aeroel__finite(d)) return AEROEL_ERR_NONFINITE;
-        for (k = 0; k < j; k++) d -= a[(size_t)j * lda + k] * a[(size_t)j * lda + k];
+        for (k = 0; k < j; k++) d -= a[(size_t)j * (size_t)lda + (size_t)k] * a[(size_t)j * (size_t)lda + (size_t)k];
         if (!(d > 1e-14 * fabs(d0)) || d0 <= 0.0) return AEROEL_ERR_SINGULAR;
         d = sqrt(d);
-        a[(size_t)j * lda + j] = d;
+        a[(size_t)j * (size_t)lda + (size_t)j] = d;
         for (i = j + 1; i < n; i++) {
-            double s = a[(size_t)i * lda + j];
-            for (k = 0; k < j; k++) s -= a[(size_t)i * lda + k] * a[(size_t)j * lda + k];
-            a[(size_t)i * lda + j] = s / d;
+            double s = a[(size_t)i * (size_t)lda + (size_t)j];
+            for (k = 0; k < j; k++) s -= a[(size_t)i * (size_t)lda + (size_t)k] * a[(size_t)j * (size_t)lda + (size_t)k];
+            a[(size_t)i * (size_t)lda + (size_t)j] = s / d;
         }
-        for (i = 0; i < j; i++) a[(size_t)i * lda + j] = 0.0;
+        for (i = 0; i < j; i++) a[(size_t)i * (size_t)lda + (size_t)j] = 0.0;
     }
     return AEROEL_OK;
 }
@@ -4148,14 +4148,14 @@ static int aeroel__pow2_scale(int n, const double *a, int lda, double *h, int ld
     int i, j, e = 0;
     for (i = 0; i < n; i++)
         for (j = 0; j < n; j++) {
-            t = fabs(a[(size_t)i * lda + j]);
+            t = fabs(a[(size_t)i * (size_t)lda + (size_t)j]);
             if (t > amax) amax = t;
         }
     if (amax > 0.0 && (always || amax < 1e-138 || amax > 1e138)) (void)frexp(amax, &e);
     for (i = 0; i < n; i++)
         for (j = 0; j < n; j++) {
-            t = e ? ldexp(a[(size_t)i * lda + j], -e) : a[(size_t)i * lda + j];
-            h[(size_t)i * ldh + j] = fabs(t) < AEROEL__SAFMIN / AEROEL__EPS ? 0.0 : t;
+            t = e ? ldexp(a[(size_t)i * (size_t)lda + (size_t)j], -e) : a[(size_t)i * (size_t)lda + (size_t)j];
+            h[(size_t)i * (size_t)ldh + (size_t)j] = fabs(t) < AEROEL__SAFMIN / AEROEL__EPS ? 0.0 : t;
         }
     return e;
 }
@@ -4171,28 +4171,28 @@ AEROEL_DEF int aeroel_symeig(int n, double *a, int lda, double *w, double *v, in
     if (n < 1 || lda < n || (v && ldv < n)) return AEROEL_ERR_SIZE;
     for (i = 0; i < n; i++)
         for (j = 0; j < n; j++)
-            if (!aeroel__finite(a[(size_t)i * lda + j])) return AEROEL_ERR_NONFINITE;
+            if (!aeroel__finite(a[(size_t)i * (size_t)lda + (size_t)j])) return AEROEL_ERR_NONFINITE;
     /* to max|a| in [0.5, 1): the sums of squares of the convergence test
        can then neither overflow (entries >~ 1e154) nor underflow (<~ 1e-162) */
     e = aeroel__pow2_scale(n, a, lda, a, lda, 1);
     if (v)
         for (i = 0; i < n; i++)
-            for (j = 0; j < n; j++) v[(size_t)i * ldv + j] = i == j ? 1.0 : 0.0;
+            for (j = 0; j < n; j++) v[(size_t)i * (size_t)ldv + (size_t)j] = i == j ? 1.0 : 0.0;
     for (sweep = 0; sweep < 100; sweep++) {
         double off = 0.0, diag = 0.0;
         for (p = 0; p < n; p++) {
-            diag += a[(size_t)p * lda + p] * a[(size_t)p * lda + p];
-            for (q = p + 1; q < n; q++) off += a[(size_t)p * lda + q] * a[(size_t)p * lda + q];
+            diag += a[(size_t)p * (size_t)lda + (size_t)p] * a[(size_t)p * (size_t)lda + (size_t)p];
+            for (q = p + 1; q < n; q++) off += a[(size_t)p * (size_t)lda + (size_t)q] * a[(size_t)p * (size_t)lda + (size_t)q];
         }
         if (off <= 1e-36 * diag || off == 0.0) break;
         for (p = 0; p < n - 1; p++)
             for (q = p + 1; q < n; q++) {
-                double apq = a[(size_t)p * lda + q], app, aqq, theta, t, c, s;
+                double apq = a[(size_t)p * (size_t)lda + (size_t)q], app, aqq, theta, t, c, s;
                 if (apq == 0.0) continue;
-                app = a[(size_t)p * lda + p];
-                aqq = a[(size_t)q * lda + q];
+                app = a[(size_t)p * (size_t)lda + (size_t)p];
+                aqq = a[(size_t)q * (size_t)lda + (size_t)q];
                 if (fabs(apq) <= 1e-18 * sqrt(fabs(app)) * sqrt(fabs(aqq))) {
-                    a[(size_t)p * lda + q] = a[(size_t)q * lda + p] = 0.0;
+                    a[(size_t)p * (size_t)lda + (size_t)q] = a[(size_t)q * (size_t)lda + (size_t)p] = 0.0;
                     continue;
                 }
                 theta = (aqq - app) / (2.0 * apq);
@@ -4201,27 +4201,27 @@ AEROEL_DEF int aeroel_symeig(int n, double *a, int lda, double *w, double *v, in
                 c = 1.0 / sqrt(t * t + 1.0);
                 s = t * c;
                 for (i = 0; i < n; i++) {   /* columns p, q */
-                    double aip = a[(size_t)i * lda + p], aiq = a[(size_t)i * lda + q];
-                    a[(size_t)i * lda + p] = c * aip - s * aiq;
-                    a[(size_t)i * lda + q] = s * aip + c * aiq;
+                    double aip = a[(size_t)i * (size_t)lda + (size_t)p], aiq = a[(size_t)i * (size_t)lda + (size_t)q];
+                    a[(size_t)i * (size_t)lda + (size_t)p] = c * aip - s * aiq;
+                    a[(size_t)i * (size_t)lda + (size_t)q] = s * aip + c * aiq;
                 }
                 for (i = 0; i < n; i++) {   /* rows p, q */
-                    double api = a[(size_t)p * lda + i], aqi = a[(size_t)q * lda + i];
-                    a[(size_t)p * lda + i] = c * api - s * aqi;
-                    a[(size_t)q * lda + i] = s * api + c * aqi;
+                    double api = a[(size_t)p * (size_t)lda + (size_t)i], aqi = a[(size_t)q * (size_t)lda + (size_t)i];
+                    a[(size_t)p * (size_t)lda + (size_t)i] = c * api - s * aqi;
+                    a[(size_t)q * (size_t)lda + (size_t)i] = s * api + c * aqi;
                 }
-                a[(size_t)p * lda + q] = a[(size_t)q * lda + p] = 0.0;
+                a[(size_t)p * (size_t)lda + (size_t)q] = a[(size_t)q * (size_t)lda + (size_t)p] = 0.0;
                 if (v)
                     for (i = 0; i < n; i++) {
-                        double vip = v[(size_t)i * ldv + p], viq = v[(size_t)i * ldv + q];
-                        v[(size_t)i * ldv + p] = c * vip - s * viq;
-                        v[(size_t)i * ldv + q] = s * vip + c * viq;
+                        double vip = v[(size_t)i * (size_t)ldv + (size_t)p], viq = v[(size_t)i * (size_t)ldv + (size_t)q];
+                        v[(size_t)i * (size_t)ldv + (size_t)p] = c * vip - s * viq;
+                        v[(size_t)i * (size_t)ldv + (size_t)q] = s * vip + c * viq;
                     }
             }
     }
     if (sweep == 100) return AEROEL_ERR_NOCONV;
     for (i = 0; i < n; i++) {
-        w[i] = ldexp(a[(size_t)i * lda + i], e);
+        w[i] = ldexp(a[(size_t)i * (size_t)lda + (size_t)i], e);
         if (!aeroel__finite(w[i])) return AEROEL_ERR_NOCONV;
     }
     /* sort ascending (selection sort keeps the vectors with their values) */
@@ -4233,9 +4233,9 @@ AEROEL_DEF int aeroel_symeig(int n, double *a, int lda, double *w, double *v, in
             double t = w[i]; w[i] = w[m]; w[m] = t;
             if (v)
                 for (j = 0; j < n; j++) {
-                    double u = v[(size_t)j * ldv + i];
-                    v[(size_t)j * ldv + i] = v[(size_t)j * ldv + m];
-                    v[(size_t)j * ldv + m] = u;
+                    double u = v[(size_t)j * (size_t)ldv + (size_t)i];
+                    v[(size_t)j * (size_t)ldv + (size_t)i] = v[(size_t)j * (size_t)ldv + (size_t)m];
+                    v[(size_t)j * (size_t)ldv + (size_t)m] = u;
                 }
         }
     }
@@ -4424,7 +4424,7 @@ static void aeroel__gemm_tile(int kb, const double *ap, const double *bp, double
     } else {
         for (i = 0; i < mr; i++) {
             const double *t = i == 0 ? r0 : i == 1 ? r1 : i == 2 ? r2 : r3;
-            for (q = 0; q < nr; q++) c[(size_t)i * ldc + q] += alpha * t[q];
+            for (q = 0; q < nr; q++) c[(size_t)i * (size_t)ldc + (size_t)q] += alpha * t[q];
         }
     }
 }
@@ -4440,22 +4440,22 @@ static void aeroel__gemm(int m, int n, int k, double alpha, const double *a, int
             int nb = n - jn < AEROEL__GN ? n - jn : AEROEL__GN;
             for (j = 0; j < nb; j += 4)
                 for (p = 0; p < kb; p++) {
-                    double *d = bp + (size_t)j * kb + 4 * p;
-                    const double *src = b + (size_t)(pk + p) * brs + (size_t)(jn + j) * bcs;
-                    for (q = 0; q < 4; q++) d[q] = j + q < nb ? src[(size_t)q * bcs] : 0.0;
+                    double *d = bp + (size_t)j * (size_t)kb + 4 * p;
+                    const double *src = b + (size_t)(pk + p) * (size_t)brs + (size_t)(jn + j) * (size_t)bcs;
+                    for (q = 0; q < 4; q++) d[q] = j + q < nb ? src[(size_t)q * (size_t)bcs] : 0.0;
                 }
             for (im = 0; im < m; im += AEROEL__GM) {
                 int mb = m - im < AEROEL__GM ? m - im : AEROEL__GM;
                 for (i = 0; i < mb; i += 4)
                     for (p = 0; p < kb; p++) {
-                        double *d = ap + (size_t)i * kb + 4 * p;
-                        const double *src = a + (size_t)(im + i) * ars + (size_t)(pk + p) * acs;
-                        for (q = 0; q < 4; q++) d[q] = i + q < mb ? src[(size_t)q * ars] : 0.0;
+                        double *d = ap + (size_t)i * (size_t)kb + 4 * p;
+                        const double *src = a + (size_t)(im + i) * (size_t)ars + (size_t)(pk + p) * (size_t)acs;
+                        for (q = 0; q < 4; q++) d[q] = i + q < mb ? src[(size_t)q * (size_t)ars] : 0.0;
                     }
                 for (i = 0; i < mb; i += 4)
                     for (j = 0; j < nb; j += 4)
-                        aeroel__gemm_tile(kb, ap + (size_t)i * kb, bp + (size_t)j * kb,
-                                          c + (size_t)(im + i) * ldc + jn + j, ldc,
+                        aeroel__gemm_tile(kb, ap + (size_t)i * (size_t)kb, bp + (size_t)j * (size_t)kb,
+                                          c + (size_t)(im + i) * (size_t)ldc + jn + j, ldc,
                                           mb - i < 4 ? mb - i : 4, nb - j < 4 ? nb - j : 4, alpha);
             }
         }
@@ -4473,7 +4473,7 @@ static double aeroel__house(int m, double *alpha, double *x, int inc)
     double xmax = 0.0, scl, sum, beta, d, t;
     int i;
     for (i = 0; i < m; i++) {
-        t = fabs(x[(size_t)i * inc]);
+        t = fabs(x[(size_t)i * (size_t)inc]);
         if (t > xmax) xmax = t;
     }
     if (xmax == 0.0) return 0.0;
@@ -4481,13 +4481,13 @@ static double aeroel__house(int m, double *alpha, double *x, int inc)
     t = *alpha / scl;
     sum = t * t;
     for (i = 0; i < m; i++) {
-        t = x[(size_t)i * inc] / scl;
+        t = x[(size_t)i * (size_t)inc] / scl;
         sum += t * t;
     }
     beta = scl * sqrt(sum);
     if (*alpha >= 0.0) beta = -beta;
     d = *alpha - beta;
-    for (i = 0; i < m; i++) x[(size_t)i * inc] /= d;
+    for (i = 0; i < m; i++) x[(size_t)i * (size_t)inc] /= d;
     t = (beta - *alpha) / beta;
     *alpha = beta;
     return t;
@@ -4499,12 +4499,12 @@ static double aeroel__house(int m, double *alpha, double *x, int inc)
 /* swap rows and columns i and m of a: a permutation similarity */
 static void aeroel__swap_rc(int n, double *a, int lda, int i, int m)
 {
-    double t, *ri = a + (size_t)i * lda, *rm = a + (size_t)m * lda;
+    double t, *ri = a + (size_t)i * (size_t)lda, *rm = a + (size_t)m * (size_t)lda;
     int k;
     if (i == m) return;
     for (k = 0; k < n; k++) { t = ri[k]; ri[k] = rm[k]; rm[k] = t; }
     for (k = 0; k < n; k++) {
-        double *r = a + (size_t)k * lda;
+        double *r = a + (size_t)k * (size_t)lda;
         t = r[i]; r[i] = r[m]; r[m] = t;
     }
 }
@@ -4526,7 +4526,7 @@ static void aeroel__balance(int n, double *a, int lda, int *plo, int *phi,
      * an eigenvalue: move it to the bottom of the block */
     while (hi > lo) {
         for (i = hi; i >= lo; i--) {
-            const double *r = a + (size_t)i * lda;
+            const double *r = a + (size_t)i * (size_t)lda;
             for (j = lo; j <= hi; j++)
                 if (j != i && r[j] != 0.0) break;
             if (j > hi) break;
@@ -4541,7 +4541,7 @@ static void aeroel__balance(int n, double *a, int lda, int *plo, int *phi,
     while (hi > lo) {
         for (j = lo; j <= hi; j++) {
             for (i = lo; i <= hi; i++)
-                if (i != j && a[(size_t)i * lda + j] != 0.0) break;
+                if (i != j && a[(size_t)i * (size_t)lda + (size_t)j] != 0.0) break;
             if (i > hi) break;
         }
         if (j > hi) break;
@@ -4565,9 +4565,9 @@ static void aeroel__balance(int n, double *a, int lda, int *plo, int *phi,
         again = 0;
         for (i = lo; i <= hi; i++) {
             double c = 0.0, r = 0.0, ca = 0.0, ra = 0.0, f = 1.0, g, s, t;
-            double *row = a + (size_t)i * lda;
+            double *row = a + (size_t)i * (size_t)lda;
             for (k = 0; k <= hi; k++) {
-                t = fabs(a[(size_t)k * lda + i]);
+                t = fabs(a[(size_t)k * (size_t)lda + (size_t)i]);
                 if (t > ca) ca = t;
             }
             for (k = lo; k < n; k++) {
@@ -4577,7 +4577,7 @@ static void aeroel__balance(int n, double *a, int lda, int *plo, int *phi,
             /* 2-norms of the block's column and row, scaled by the largest
                entries so that the squares neither overflow nor underflow */
             for (k = lo; k <= hi; k++) {
-                if (ca > 0.0) { t = a[(size_t)k * lda + i] / ca; c += t * t; }
+                if (ca > 0.0) { t = a[(size_t)k * (size_t)lda + (size_t)i] / ca; c += t * t; }
                 if (ra > 0.0) { t = row[k] / ra; r += t * t; }
             }
             c = ca * sqrt(c);
@@ -4605,7 +4605,7 @@ static void aeroel__balance(int n, double *a, int lda, int *plo, int *phi,
             again = 1;
             g = 1.0 / f;
             for (k = lo; k < n; k++) row[k] *= g;
-            for (k = 0; k <= hi; k++) a[(size_t)k * lda + i] *= f;
+            for (k = 0; k <= hi; k++) a[(size_t)k * (size_t)lda + (size_t)i] *= f;
         }
     } while (again);
 }
@@ -4627,13 +4627,13 @@ static void aeroel__hessenberg_unblocked(int n, double *a, int lda, int lo, int 
     int k, i, r, r0 = full ? 0 : lo, c1 = full ? n : hi + 1;
     for (k = kstart; k < hi - 1; k++) {
         int m = hi - k, nc = c1 - (k + 1);   /* rows k+1..hi */
-        double alpha = a[(size_t)(k + 1) * lda + k], t;
-        t = aeroel__house(m - 1, &alpha, a + (size_t)(k + 2) * lda + k, lda);
-        a[(size_t)(k + 1) * lda + k] = alpha;
+        double alpha = a[(size_t)(k + 1) * (size_t)lda + (size_t)k], t;
+        t = aeroel__house(m - 1, &alpha, a + (size_t)(k + 2) * (size_t)lda + k, lda);
+        a[(size_t)(k + 1) * (size_t)lda + (size_t)k] = alpha;
         if (tau) tau[k] = t;
         v[0] = 1.0;
         for (i = 1; i < m; i++) {
-            double *p = a + (size_t)(k + 1 + i) * lda + k;
+            double *p = a + (size_t)(k + 1 + i) * (size_t)lda + k;
             v[i] = *p;
             if (!full) *p = 0.0;
         }
@@ -4641,27 +4641,27 @@ static void aeroel__hessenberg_unblocked(int n, double *a, int lda, int lo, int 
         /* from the right: A(r0:hi, k+1:hi) -= t (A v) v^T, two rows at a
          * time */
         for (r = r0; r + 1 <= hi; r += 2) {
-            double *row0 = a + (size_t)r * lda + k + 1, *row1 = row0 + lda, d0, d1;
+            double *row0 = a + (size_t)r * (size_t)lda + k + 1, *row1 = row0 + lda, d0, d1;
             aeroel__dot2(m, row0, row1, v, &d0, &d1);
             aeroel__axpy_2(m, -t * d0, -t * d1, v, row0, row1);
         }
         if (r <= hi) {
-            double *row = a + (size_t)r * lda + k + 1;
+            double *row = a + (size_t)r * (size_t)lda + k + 1;
             aeroel__axpy(m, -t * aeroel__dot(m, row, v), v, row);
         }
         /* from the left: A(k+1:hi, k+1:c1) -= t v (v^T A), w = v^T A is
          * gathered by row axpys */
         for (i = 0; i < nc; i++) w[i] = 0.0;
         for (i = 0; i + 1 < m; i += 2) {
-            const double *p = a + (size_t)(k + 1 + i) * lda + k + 1;
+            const double *p = a + (size_t)(k + 1 + i) * (size_t)lda + k + 1;
             aeroel__axpy2(nc, v[i], p, v[i + 1], p + lda, w);
         }
-        if (i < m) aeroel__axpy(nc, v[i], a + (size_t)(k + 1 + i) * lda + k + 1, w);
+        if (i < m) aeroel__axpy(nc, v[i], a + (size_t)(k + 1 + i) * (size_t)lda + k + 1, w);
         for (i = 0; i + 1 < m; i += 2) {
-            double *p = a + (size_t)(k + 1 + i) * lda + k + 1;
+            double *p = a + (size_t)(k + 1 + i) * (size_t)lda + k + 1;
             aeroel__axpy_2(nc, -t * v[i], -t * v[i + 1], w, p, p + lda);
         }
-        if (i < m) aeroel__axpy(nc, -t * v[i], w, a + (size_t)(k + 1 + i) * lda + k + 1);
+        if (i < m) aeroel__axpy(nc, -t * v[i], w, a + (size_t)(k + 1 + i) * (size_t)lda + k + 1);
     }
 }
 
@@ -4689,35 +4689,35 @@ static void aeroel__hessenberg(int n, double *a, int lda, int lo, int hi,
                                int full, double *tau, double *work)
 {
     const int nb = AEROEL__HESS_NB;
-    double *Y = work + 2 * (size_t)n, *Vt = Y + (size_t)nb * n, *W = Vt + (size_t)nb * n;
-    double *T = W + (size_t)nb * n, *bc = T + nb * nb, *pack = bc + n;
+    double *Y = work + 2 * (size_t)n, *Vt = Y + (size_t)nb * (size_t)n, *W = Vt + (size_t)nb * (size_t)n;
+    double *T = W + (size_t)nb * (size_t)n, *bc = T + nb * nb, *pack = bc + n;
     int k = lo, r0 = full ? 0 : lo, c1 = full ? n : hi + 1, i, j, l, r;
-#define AEROEL__A(i, j) a[(size_t)(i) * lda + (j)]
+#define AEROEL__A(i, j) a[(size_t)(i) * (size_t)lda + (size_t)(j)]
     for (; hi - k - 1 > AEROEL__HESS_NX; k += nb) {
         int ib = nb < hi - 1 - k ? nb : hi - 1 - k, m = hi - k, nc;
         for (j = 0; j < ib; j++) {
             int c = k + j;
-            double t, alpha, *vj = Vt + (size_t)j * m;
+            double t, alpha, *vj = Vt + (size_t)j * (size_t)m;
             for (r = 0; r < m; r++) bc[r] = AEROEL__A(k + 1 + r, c);
             if (j > 0) {
                 double *wv = W;   /* j entries */
                 /* from the right: b -= Y(k+1:hi, 0:j-1) V(c, 0:j-1)^T */
                 for (r = 0; r < m; r++) {
-                    const double *y = Y + (size_t)(k + 1 + r) * nb;
+                    const double *y = Y + (size_t)(k + 1 + r) * (size_t)nb;
                     double sum = 0.0;
-                    for (i = 0; i < j; i++) sum += y[i] * Vt[(size_t)i * m + j - 1];
+                    for (i = 0; i < j; i++) sum += y[i] * Vt[(size_t)i * (size_t)m + (size_t)j - 1];
                     bc[r] -= sum;
                 }
                 /* from the left: b -= V T^T V^T b */
                 for (i = 0; i < j; i++)
-                    wv[i] = aeroel__dot(m - i, Vt + (size_t)i * m + i, bc + i);
+                    wv[i] = aeroel__dot(m - i, Vt + (size_t)i * (size_t)m + i, bc + i);
                 for (i = j - 1; i >= 0; i--) {
                     double sum = 0.0;
                     for (l = 0; l <= i; l++) sum += T[l * nb + i] * wv[l];
                     wv[i] = sum;
                 }
                 for (i = 0; i < j; i++)
-                    aeroel__axpy(m - i, -wv[i], Vt + (size_t)i * m + i, bc + i);
+                    aeroel__axpy(m - i, -wv[i], Vt + (size_t)i * (size_t)m + i, bc + i);
             }
             alpha = bc[j];
             t = aeroel__house(m - j - 1, &alpha, bc + j + 1, 1);
@@ -4733,13 +4733,13 @@ static void aeroel__hessenberg(int n, double *a, int lda, int lo, int hi,
             for (r = k + 1; r + 1 <= hi; r += 2) {
                 double d0, d1;
                 aeroel__dot2(hi - c, &AEROEL__A(r, c + 1), &AEROEL__A(r + 1, c + 1), vj + j, &d0, &d1);
-                Y[(size_t)r * nb + j] = d0;
-                Y[(size_t)(r + 1) * nb + j] = d1;
+                Y[(size_t)r * (size_t)nb + (size_t)j] = d0;
+                Y[(size_t)(r + 1) * (size_t)nb + (size_t)j] = d1;
             }
-            if (r <= hi) Y[(size_t)r * nb + j] = aeroel__dot(hi - c, &AEROEL__A(r, c + 1), vj + j);
-            for (i = 0; i < j; i++) W[i] = aeroel__dot(m - j, Vt + (size_t)i * m + j, vj + j);
+            if (r <= hi) Y[(size_t)r * (size_t)nb + (size_t)j] = aeroel__dot(hi - c, &AEROEL__A(r, c + 1), vj + j);
+            for (i = 0; i < j; i++) W[i] = aeroel__dot(m - j, Vt + (size_t)i * (size_t)m + j, vj + j);
             for (r = k + 1; r <= hi; r++) {
-                double *y = Y + (size_t)r * nb, sum = 0.0;
+                double *y = Y + (size_t)r * (size_t)nb, sum = 0.0;
                 for (i = 0; i < j; i++) sum += y[i] * W[i];
                 y[j] = t * (y[j] - sum);
             }
@@ -4754,11 +4754,11 @@ static void aeroel__hessenberg(int n, double *a, int lda, int lo, int hi,
         }
         /* Y(r0:k, :) = A(r0:k, k+1:hi) V T */
         for (r = r0; r <= k; r++)
-            for (j = 0; j < ib; j++) Y[(size_t)r * nb + j] = 0.0;
+            for (j = 0; j < ib; j++) Y[(size_t)r * (size_t)nb + (size_t)j] = 0.0;
         aeroel__gemm(k - r0 + 1, ib, m, 1.0, &AEROEL__A(r0, k + 1), lda, 1, Vt, 1, m,
-                     Y + (size_t)r0 * nb, nb, pack);
+                     Y + (size_t)r0 * (size_t)nb, nb, pack);
         for (r = r0; r <= k; r++) {
-            double *y = Y + (size_t)r * nb;
+            double *y = Y + (size_t)r * (size_t)nb;
             for (j = ib - 1; j >= 0; j--) {
                 double sum = 0.0;
                 for (l = 0; l <= j; l++) sum += y[l] * T[l * nb + j];
@@ -4768,13 +4768,13 @@ static void aeroel__hessenberg(int n, double *a, int lda, int lo, int hi,
         /* from the right: A(r0:hi, k+ib:hi) -= Y V(ib-1:m-1, :)^T, and the
          * panel's columns k+1..k+ib-1 above row k+1 (V unit lower
          * triangular there) */
-        aeroel__gemm(hi - r0 + 1, hi - k - ib + 1, ib, -1.0, Y + (size_t)r0 * nb, nb, 1,
+        aeroel__gemm(hi - r0 + 1, hi - k - ib + 1, ib, -1.0, Y + (size_t)r0 * (size_t)nb, nb, 1,
                      Vt + ib - 1, m, 1, &AEROEL__A(r0, k + ib), lda, pack);
         for (r = r0; r <= k; r++) {
-            const double *y = Y + (size_t)r * nb;
+            const double *y = Y + (size_t)r * (size_t)nb;
             for (j = 0; j + 1 < ib; j++) {   /* column k+1+j, V row j */
                 double sum = 0.0;
-                for (i = 0; i <= j; i++) sum += y[i] * Vt[(size_t)i * m + j];
+                for (i = 0; i <= j; i++) sum += y[i] * Vt[(size_t)i * (size_t)m + (size_t)j];
                 AEROEL__A(r, k + 1 + j) -= sum;
             }
         }
@@ -4783,9 +4783,9 @@ static void aeroel__hessenberg(int n, double *a, int lda, int lo, int hi,
         for (i = 0; i < ib * nc; i++) W[i] = 0.0;
         aeroel__gemm(ib, nc, m, 1.0, Vt, m, 1, &AEROEL__A(k + 1, k + ib), lda, 1, W, nc, pack);
         for (i = ib - 1; i >= 0; i--) {
-            double *wi_ = W + (size_t)i * nc;
+            double *wi_ = W + (size_t)i * (size_t)nc;
             for (r = 0; r < nc; r++) wi_[r] *= T[i * nb + i];
-            for (l = 0; l < i; l++) aeroel__axpy(nc, T[l * nb + i], W + (size_t)l * nc, wi_);
+            for (l = 0; l < i; l++) aeroel__axpy(nc, T[l * nb + i], W + (size_t)l * (size_t)nc, wi_);
         }
         aeroel__gemm(m, nc, ib, -1.0, Vt, 1, m, W, nc, 1, &AEROEL__A(k + 1, k + ib), lda, pack);
     }
@@ -4804,7 +4804,7 @@ static void aeroel__form_q(int n, double *a, int lda, int lo, int hi,
 {
     int i, j, k, kb, nr = hi - 1 - lo;   /* reflectors lo..hi-2 */
     for (i = 0; i < n; i++) {
-        double *r = q + (size_t)i * ldq;
+        double *r = q + (size_t)i * (size_t)ldq;
         for (j = 0; j < n; j++) r[j] = 0.0;
         r[i] = 1.0;
     }
@@ -4815,18 +4815,18 @@ static void aeroel__form_q(int n, double *a, int lda, int lo, int hi,
          * products to Q(kb+1:hi, kb+1:hi); the first partial block (the
          * lowest reflectors) last */
         const int nb = AEROEL__HESS_NB;
-        double *Vt = work + 2 * (size_t)n, *W = Vt + (size_t)nb * n, *T = W + (size_t)nb * n;
+        double *Vt = work + 2 * (size_t)n, *W = Vt + (size_t)nb * (size_t)n, *T = W + (size_t)nb * (size_t)n;
         double *pack = T + nb * nb + n;
         for (kb = lo + ((nr - 1) / nb) * nb; kb >= lo; kb -= nb) {
             int ib = hi - 1 - kb < nb ? hi - 1 - kb : nb, m = hi - kb, l, r;
-            double *qs = q + (size_t)(kb + 1) * ldq + kb + 1;
+            double *qs = q + (size_t)(kb + 1) * (size_t)ldq + kb + 1;
             for (j = 0; j < ib; j++) {
-                double *vj = Vt + (size_t)j * m, t = tau[kb + j];
+                double *vj = Vt + (size_t)j * (size_t)m, t = tau[kb + j];
                 for (r = 0; r < j; r++) vj[r] = 0.0;
                 vj[j] = 1.0;
-                for (r = j + 1; r < m; r++) vj[r] = a[(size_t)(kb + 1 + r) * lda + kb + j];
+                for (r = j + 1; r < m; r++) vj[r] = a[(size_t)(kb + 1 + r) * (size_t)lda + (size_t)kb + (size_t)j];
                 /* T(0:j-1, j) = -t T(0:j-1, 0:j-1) V^T v */
-                for (i = 0; i < j; i++) W[i] = aeroel__dot(m - j, Vt + (size_t)i * m + j, vj + j);
+                for (i = 0; i < j; i++) W[i] = aeroel__dot(m - j, Vt + (size_t)i * (size_t)m + j, vj + j);
                 for (i = 0; i < j; i++) {
                     double sum = 0.0;
                     for (l = i; l < j; l++) sum += T[i * nb + l] * W[l];
@@ -4838,9 +4838,9 @@ static void aeroel__form_q(int n, double *a, int lda, int lo, int hi,
             for (i = 0; i < ib * m; i++) W[i] = 0.0;
             aeroel__gemm(ib, m, m, 1.0, Vt, m, 1, qs, ldq, 1, W, m, pack);
             for (i = 0; i < ib; i++) {
-                double *wi_ = W + (size_t)i * m;
+                double *wi_ = W + (size_t)i * (size_t)m;
                 for (r = 0; r < m; r++) wi_[r] *= T[i * nb + i];
-                for (l = i + 1; l < ib; l++) aeroel__axpy(m, T[i * nb + l], W + (size_t)l * m, wi_);
+                for (l = i + 1; l < ib; l++) aeroel__axpy(m, T[i * nb + l], W + (size_t)l * (size_t)m, wi_);
             }
             aeroel__gemm(m, m, ib, -1.0, Vt, 1, m, W, m, 1, qs, ldq, pack);
         }
@@ -4851,17 +4851,17 @@ static void aeroel__form_q(int n, double *a, int lda, int lo, int hi,
         double t = tau[k], *w = work;
         if (t == 0.0) continue;
         /* w = v^T Q(k+1:hi, k+1:hi), v(0) = 1, v(i) = a(k+1+i, k) */
-        for (j = 0; j < nc; j++) w[j] = q[(size_t)(k + 1) * ldq + k + 1 + j];
+        for (j = 0; j < nc; j++) w[j] = q[(size_t)(k + 1) * (size_t)ldq + (size_t)k + 1 + (size_t)j];
         for (i = 1; i < m; i++)
-            aeroel__axpy(nc, a[(size_t)(k + 1 + i) * lda + k],
-                         q + (size_t)(k + 1 + i) * ldq + k + 1, w);
-        aeroel__axpy(nc, -t, w, q + (size_t)(k + 1) * ldq + k + 1);
+            aeroel__axpy(nc, a[(size_t)(k + 1 + i) * (size_t)lda + (size_t)k],
+                         q + (size_t)(k + 1 + i) * (size_t)ldq + k + 1, w);
+        aeroel__axpy(nc, -t, w, q + (size_t)(k + 1) * (size_t)ldq + k + 1);
         for (i = 1; i < m; i++)
-            aeroel__axpy(nc, -t * a[(size_t)(k + 1 + i) * lda + k], w,
-                         q + (size_t)(k + 1 + i) * ldq + k + 1);
+            aeroel__axpy(nc, -t * a[(size_t)(k + 1 + i) * (size_t)lda + (size_t)k], w,
+                         q + (size_t)(k + 1 + i) * (size_t)ldq + k + 1);
     }
     for (k = lo; k < hi - 1; k++)
-        for (i = k + 2; i <= hi; i++) a[(size_t)i * lda + k] = 0.0;
+        for (i = k + 2; i <= hi; i++) a[(size_t)i * (size_t)lda + (size_t)k] = 0.0;
 }
 
 /* -------------------------------------------------------------------------- */
@@ -4978,7 +4978,7 @@ static int aeroel__hqr(int n, double *h, int ldh, int lo, int hi, int wantt,
 {
     const double ulp = AEROEL__EPS;
     const double smlnum = AEROEL__SAFMIN * ((double)(hi - lo + 1) / ulp);
-#define AEROEL__H(i, j) h[(size_t)(i) * ldh + (j)]
+#define AEROEL__H(i, j) h[(size_t)(i) * (size_t)ldh + (size_t)(j)]
     int nh = hi - lo + 1, itmax, itot = 0, kdefl = 0, i, l, k, m, j;
     itmax = 30 * (nh > 10 ? nh : 10);
 
@@ -5132,7 +5132,7 @@ static int aeroel__hqr(int n, double *h, int ldh, int lo, int hi, int wantt,
                         p[2] -= sum * t3;
                     }
                     if (z) {   /* z holds Z^T: rows k..k+2, as from the left */
-                        double *z0 = z + (size_t)k * ldz, *z1 = z0 + ldz, *z2 = z1 + ldz;
+                        double *z0 = z + (size_t)k * (size_t)ldz, *z1 = z0 + ldz, *z2 = z1 + ldz;
                         for (j = lo; j < hi; j += 2) {
                             double a0 = z0[j], a1 = z0[j + 1], b0 = z1[j], b1 = z1[j + 1];
                             double c0 = z2[j], c1 = z2[j + 1];
@@ -5162,7 +5162,7 @@ static int aeroel__hqr(int n, double *h, int ldh, int lo, int hi, int wantt,
                         p[1] -= sum * t2;
                     }
                     if (z) {
-                        double *z0 = z + (size_t)k * ldz, *z1 = z0 + ldz;
+                        double *z0 = z + (size_t)k * (size_t)ldz, *z1 = z0 + ldz;
                         for (j = lo; j <= hi; j++) {
                             double sum = z0[j] + v2 * z1[j];
                             z0[j] -= sum * t1;
@@ -5197,7 +5197,7 @@ static int aeroel__hqr(int n, double *h, int ldh, int lo, int hi, int wantt,
                 }
             }
             if (z) {
-                double *z0 = z + (size_t)(i - 1) * ldz, *z1 = z0 + ldz;
+                double *z0 = z + (size_t)(i - 1) * (size_t)ldz, *z1 = z0 + ldz;
                 for (j = lo; j <= hi; j++) {
                     double x = z0[j], y = z1[j];
                     z0[j] = cs * x + sn * y;
@@ -5319,11 +5319,11 @@ static void aeroel__schur_vectors(int n, double *t, int ldt,
     int i, j, k, r;
     for (i = 0; i < n; i++)
         for (k = i > 0 ? i - 1 : 0; k < n; k++)
-            if (fabs(t[(size_t)i * ldt + k]) > tmax) tmax = fabs(t[(size_t)i * ldt + k]);
+            if (fabs(t[(size_t)i * (size_t)ldt + (size_t)k]) > tmax) tmax = fabs(t[(size_t)i * (size_t)ldt + (size_t)k]);
     xbig = 1e300 / ((double)n * (tmax > 1.0 ? tmax : 1.0));
 
     for (j = n - 1; j >= 0; j--) {
-        int cplx = j > 0 && t[(size_t)j * ldt + j - 1] != 0.0;
+        int cplx = j > 0 && t[(size_t)j * (size_t)ldt + (size_t)j - 1] != 0.0;
         int j0 = cplx ? j - 1 : j;     /* first column of this eigenvalue */
         double lr = wr[j0], li = cplx ? wi[j0] : 0.0, smin, xmax;
         smin = AEROEL__EPS * (fabs(lr) + fabs(li));
@@ -5334,22 +5334,22 @@ static void aeroel__schur_vectors(int n, double *t, int ldt,
         } else {
             /* block [a b; c a], lambda = a + i w: eigenvector (1, i w/b) or
              * (i w/c, 1), the larger of |b|, |c| as divisor */
-            double b = t[(size_t)j0 * ldt + j], c = t[(size_t)j * ldt + j0];
+            double b = t[(size_t)j0 * (size_t)ldt + (size_t)j], c = t[(size_t)j * (size_t)ldt + (size_t)j0];
             if (fabs(b) >= fabs(c)) { xr[j0] = 1.0; xi[j] = li / b; }
             else { xr[j] = 1.0; xi[j0] = li / c; }
         }
         /* back-substitution, rows j0-1 down to 0, a 2x2 block at a time
          * where t has a nonzero subdiagonal */
         for (k = j0 - 1; k >= 0;) {
-            int kb = (k > 0 && t[(size_t)k * ldt + k - 1] != 0.0) ? 2 : 1;
+            int kb = (k > 0 && t[(size_t)k * (size_t)ldt + (size_t)k - 1] != 0.0) ? 2 : 1;
             int k0 = k - kb + 1, ii;
             double br[2], bi[2], scl;
             for (ii = 0; ii < kb; ii++) {
-                const double *row = t + (size_t)(k0 + ii) * ldt;
+                const double *row = t + (size_t)(k0 + ii) * (size_t)ldt;
                 br[ii] = -aeroel__dot(j - k, row + k + 1, xr + k + 1);
                 bi[ii] = cplx ? -aeroel__dot(j - k, row + k + 1, xi + k + 1) : 0.0;
             }
-            aeroel__small_solve(kb, t + (size_t)k0 * ldt + k0, ldt, lr, li, smin,
+            aeroel__small_solve(kb, t + (size_t)k0 * (size_t)ldt + k0, ldt, lr, li, smin,
                                 xbig, br, bi, &scl);
             if (scl != 1.0)
                 for (i = k + 1; i <= j; i++) { xr[i] *= scl; xi[i] *= scl; }
@@ -5372,14 +5372,14 @@ static void aeroel__schur_vectors(int n, double *t, int ldt,
         if (blocked) {
             /* x into columns j0..j of t, which no later (smaller) j reads */
             for (i = 0; i <= j; i++) {
-                t[(size_t)i * ldt + j0] = xr[i];
-                if (cplx) t[(size_t)i * ldt + j] = xi[i];
+                t[(size_t)i * (size_t)ldt + (size_t)j0] = xr[i];
+                if (cplx) t[(size_t)i * (size_t)ldt + (size_t)j] = xi[i];
             }
             j = j0;
             continue;
         }
         for (r = 0; r < n; r++) {
-            double *qr = q + (size_t)r * ldq;
+            double *qr = q + (size_t)r * (size_t)ldq;
             double sr = aeroel__dot(j + 1, qr, xr);
             if (cplx) {
                 double si = aeroel__dot(j + 1, qr, xi);
@@ -5403,11 +5403,11 @@ static void aeroel__schur_vectors(int n, double *t, int ldt,
             for (i = 0; i < mr * n; i++) tmp[i] = 0.0;
             for (cb = 0; cb < n; cb += 64) {
                 int nc = n - cb < 64 ? n - cb : 64, kk = cb + nc + 1 < n ? cb + nc + 1 : n;
-                aeroel__gemm(mr, nc, kk, 1.0, q + (size_t)rb * ldq, ldq, 1, t + cb, ldt, 1,
+                aeroel__gemm(mr, nc, kk, 1.0, q + (size_t)rb * (size_t)ldq, ldq, 1, t + cb, ldt, 1,
                              tmp + cb, n, pack);
             }
             for (i = 0; i < mr; i++)
-                memcpy(q + (size_t)(rb + i) * ldq, tmp + (size_t)i * n, sizeof(double) * n);
+                memcpy(q + (size_t)(rb + i) * (size_t)ldq, tmp + (size_t)i * (size_t)n, sizeof(double) * (size_t)n);
         }
     }
 }
@@ -5423,7 +5423,7 @@ static int aeroel__eig_check(int n, const double *a, int lda)
     if (n < 1 || lda < n) return AEROEL_ERR_SIZE;
     for (i = 0; i < n; i++)
         for (j = 0; j < n; j++)
-            if (!aeroel__finite(a[(size_t)i * lda + j])) return AEROEL_ERR_NONFINITE;
+            if (!aeroel__finite(a[(size_t)i * (size_t)lda + (size_t)j])) return AEROEL_ERR_NONFINITE;
     return AEROEL_OK;
 }
 
@@ -5446,9 +5446,9 @@ static int aeroel__trace_ok(int n, const double *a, int lda, const double *wr)
     double tr = 0.0, sum = 0.0, amax = 0.0, t;
     int i, j;
     for (i = 0; i < n; i++) {
-        tr += a[(size_t)i * lda + i];
+        tr += a[(size_t)i * (size_t)lda + (size_t)i];
         sum += wr[i];
-        for (j = 0; j < n; j++) { t = fabs(a[(size_t)i * lda + j]); if (t > amax) amax = t; }
+        for (j = 0; j < n; j++) { t = fabs(a[(size_t)i * (size_t)lda + (size_t)j]); if (t > amax) amax = t; }
     }
     return fabs(sum - tr) <= 1e-10 * n * amax;
 }
@@ -5461,15 +5461,15 @@ AEROEL_DEF int aeroel_eigvals(int n, double *a, int lda, double *wr, double *wi)
     if (!a || !wr || !wi) return AEROEL_ERR_NULL;
     if ((st = aeroel__eig_check(n, a, lda)) != AEROEL_OK) return st;
     nw = n - 1 > AEROEL__HESS_NX ? aeroel__hess_ws(n) : 2 * (size_t)n;
-    work = (double *)AEROEL_MALLOC(sizeof(double) * (nw + (size_t)n * n));
+    work = (double *)AEROEL_MALLOC(sizeof(double) * (nw + (size_t)n * (size_t)n));
     if (!work) return AEROEL_ERR_NOMEM;
     copy = work + nw;
     e = aeroel__pow2_scale(n, a, lda, copy, n, 0);
     for (pass = 1; pass >= 0; pass--) {   /* balanced; unbalanced if the trace test fails */
-        for (i = 0; i < n; i++) memcpy(a + (size_t)i * lda, copy + (size_t)i * n, sizeof(double) * n);
+        for (i = 0; i < n; i++) memcpy(a + (size_t)i * (size_t)lda, copy + (size_t)i * (size_t)n, sizeof(double) * (size_t)n);
         aeroel__balance(n, a, lda, &lo, &hi, NULL, NULL, pass);
-        for (i = 0; i < lo; i++) { wr[i] = a[(size_t)i * lda + i]; wi[i] = 0.0; }
-        for (i = hi + 1; i < n; i++) { wr[i] = a[(size_t)i * lda + i]; wi[i] = 0.0; }
+        for (i = 0; i < lo; i++) { wr[i] = a[(size_t)i * (size_t)lda + (size_t)i]; wi[i] = 0.0; }
+        for (i = hi + 1; i < n; i++) { wr[i] = a[(size_t)i * (size_t)lda + (size_t)i]; wi[i] = 0.0; }
         aeroel__hessenberg(n, a, lda, lo, hi, 0, NULL, work);
         st = aeroel__hqr(n, a, lda, lo, hi, 0, NULL, 0, wr, wi);
         if (st != AEROEL_OK || aeroel__trace_ok(n, copy, n, wr)) break;
@@ -5489,14 +5489,14 @@ static void aeroel__eig_normalise(int n, double *v, int ldv, const double *wi, i
     int i, cplx = wi[j] != 0.0 && j + 1 < n, imax = 0;
     double amax = 0.0, sum = 0.0, pr, pi, pm, f;
     for (i = 0; i < n; i++) {
-        double m = fabs(v[(size_t)i * ldv + j]);
-        if (cplx) m += fabs(v[(size_t)i * ldv + j + 1]);
+        double m = fabs(v[(size_t)i * (size_t)ldv + (size_t)j]);
+        if (cplx) m += fabs(v[(size_t)i * (size_t)ldv + (size_t)j + 1]);
         if (m > amax) amax = m;
     }
     f = amax > 0.0 ? 1.0 / amax : 1.0;
     amax = -1.0;
     for (i = 0; i < n; i++) {
-        double *p = v + (size_t)i * ldv + j, m;
+        double *p = v + (size_t)i * (size_t)ldv + j, m;
         p[0] *= f;
         m = p[0] * p[0];
         if (cplx) { p[1] *= f; m += p[1] * p[1]; }
@@ -5504,12 +5504,12 @@ static void aeroel__eig_normalise(int n, double *v, int ldv, const double *wi, i
         if (m > amax) { amax = m; imax = i; }
     }
     f = sum > 0.0 ? 1.0 / sqrt(sum) : 1.0;
-    pr = v[(size_t)imax * ldv + j];
-    pi = cplx ? v[(size_t)imax * ldv + j + 1] : 0.0;
+    pr = v[(size_t)imax * (size_t)ldv + (size_t)j];
+    pi = cplx ? v[(size_t)imax * (size_t)ldv + (size_t)j + 1] : 0.0;
     pm = hypot(pr, pi);
     if (pm > 0.0) { pr /= pm; pi /= pm; } else { pr = 1.0; pi = 0.0; }
     for (i = 0; i < n; i++) {
-        double *p = v + (size_t)i * ldv + j;
+        double *p = v + (size_t)i * (size_t)ldv + j;
         if (cplx) {
             /* multiply by f conj(z_imax) / |z_imax| */
             double x = p[0], y = p[1];
@@ -5519,7 +5519,7 @@ static void aeroel__eig_normalise(int n, double *v, int ldv, const double *wi, i
             p[0] *= f * pr;
         }
     }
-    if (cplx) v[(size_t)imax * ldv + j + 1] = 0.0;
+    if (cplx) v[(size_t)imax * (size_t)ldv + (size_t)j + 1] = 0.0;
 }
 
 /* in-place transpose of the n x n a */
@@ -5528,9 +5528,9 @@ static void aeroel__transpose(int n, double *a, int lda)
     int i, j;
     for (i = 0; i < n; i++)
         for (j = i + 1; j < n; j++) {
-            double t = a[(size_t)i * lda + j];
-            a[(size_t)i * lda + j] = a[(size_t)j * lda + i];
-            a[(size_t)j * lda + i] = t;
+            double t = a[(size_t)i * (size_t)lda + (size_t)j];
+            a[(size_t)i * (size_t)lda + (size_t)j] = a[(size_t)j * (size_t)lda + (size_t)i];
+            a[(size_t)j * (size_t)lda + (size_t)i] = t;
         }
 }
 
@@ -5551,7 +5551,7 @@ static int aeroel__eig_core(int n, double *h, double *wr, double *wi, double *v,
     int lo, hi, i, j, st;
     /* T = Q^T (D^-1 P^T A P D) Q */
     aeroel__balance(n, h, n, &lo, &hi, scale, perm, scaling);
-    for (i = 0; i < n; i++) { wr[i] = h[(size_t)i * n + i]; wi[i] = 0.0; }
+    for (i = 0; i < n; i++) { wr[i] = h[(size_t)i * (size_t)n + (size_t)i]; wi[i] = 0.0; }
     aeroel__hessenberg(n, h, n, lo, hi, 1, tau, work);
     aeroel__form_q(n, h, n, lo, hi, tau, v, ldv, work, hi - lo - 1 > AEROEL__HESS_NX);
     aeroel__transpose(n, v, ldv);   /* aeroel__hqr accumulates into Q^T */
@@ -5563,20 +5563,20 @@ static int aeroel__eig_core(int n, double *h, double *wr, double *wi, double *v,
     aeroel__schur_vectors(n, h, n, wr, wi, v, ldv, work, n - 1 > AEROEL__HESS_NX);
     for (i = lo; i <= hi; i++)
         if (scale[i] != 1.0)
-            for (j = 0; j < n; j++) v[(size_t)i * ldv + j] *= scale[i];
+            for (j = 0; j < n; j++) v[(size_t)i * (size_t)ldv + (size_t)j] *= scale[i];
     for (i = lo - 1; i >= 0; i--)
         if (perm[i] != i)
             for (j = 0; j < n; j++) {
-                double t = v[(size_t)i * ldv + j];
-                v[(size_t)i * ldv + j] = v[(size_t)perm[i] * ldv + j];
-                v[(size_t)perm[i] * ldv + j] = t;
+                double t = v[(size_t)i * (size_t)ldv + (size_t)j];
+                v[(size_t)i * (size_t)ldv + (size_t)j] = v[(size_t)perm[i] * (size_t)ldv + (size_t)j];
+                v[(size_t)perm[i] * (size_t)ldv + (size_t)j] = t;
             }
     for (i = hi + 1; i < n; i++)
         if (perm[i] != i)
             for (j = 0; j < n; j++) {
-                double t = v[(size_t)i * ldv + j];
-                v[(size_t)i * ldv + j] = v[(size_t)perm[i] * ldv + j];
-                v[(size_t)perm[i] * ldv + j] = t;
+                double t = v[(size_t)i * (size_t)ldv + (size_t)j];
+                v[(size_t)i * (size_t)ldv + (size_t)j] = v[(size_t)perm[i] * (size_t)ldv + (size_t)j];
+                v[(size_t)perm[i] * (size_t)ldv + (size_t)j] = t;
             }
 
     /* normalise: unit 2-norm, largest-modulus component real and positive */
@@ -5594,14 +5594,14 @@ static double aeroel__eig_residual(int n, const double *a, const double *wr, con
     int cplx = wi[j] != 0.0, i, k;
     double res = 0.0;
     for (i = 0; i < n; i++) {
-        double rr = -(wr[j] * v[(size_t)i * ldv + j]), ri = 0.0;
+        double rr = -(wr[j] * v[(size_t)i * (size_t)ldv + (size_t)j]), ri = 0.0;
         if (cplx) {
-            rr += wi[j] * v[(size_t)i * ldv + j + 1];
-            ri = -(wr[j] * v[(size_t)i * ldv + j + 1] + wi[j] * v[(size_t)i * ldv + j]);
+            rr += wi[j] * v[(size_t)i * (size_t)ldv + (size_t)j + 1];
+            ri = -(wr[j] * v[(size_t)i * (size_t)ldv + (size_t)j + 1] + wi[j] * v[(size_t)i * (size_t)ldv + (size_t)j]);
         }
         for (k = 0; k < n; k++) {
-            rr += a[(size_t)i * n + k] * v[(size_t)k * ldv + j];
-            if (cplx) ri += a[(size_t)i * n + k] * v[(size_t)k * ldv + j + 1];
+            rr += a[(size_t)i * (size_t)n + (size_t)k] * v[(size_t)k * (size_t)ldv + (size_t)j];
+            if (cplx) ri += a[(size_t)i * (size_t)n + (size_t)k] * v[(size_t)k * (size_t)ldv + (size_t)j + 1];
         }
         res += rr * rr + ri * ri;
     }
@@ -5617,7 +5617,7 @@ AEROEL_DEF int aeroel_eig(int n, const double *a, int lda, double *wr,
     if (!a || !wr || !wi || !v) return AEROEL_ERR_NULL;
     if (ldv < n) return AEROEL_ERR_SIZE;
     if ((st = aeroel__eig_check(n, a, lda)) != AEROEL_OK) return st;
-    nn = (size_t)n * n;
+    nn = (size_t)n * (size_t)n;
     h = (double *)AEROEL_MALLOC(sizeof(double) * (2 * nn + 2 * (size_t)n + aeroel__eig_ws(n)));
     perm = (int *)AEROEL_MALLOC(sizeof(int) * (size_t)n);
     if (!h || !perm) { if (h) AEROEL_FREE(h); if (perm) AEROEL_FREE(perm); return AEROEL_ERR_NOMEM; }
@@ -5659,15 +5659,15 @@ AEROEL_DEF int aeroel_eig(int n, const double *a, int lda, double *wr,
                 aeroel__cx *x = T + nn;
                 double nrm = 0.0, r2, xr[2];
                 for (i = 0; i < n; i++) {
-                    for (k = 0; k < n; k++) T[(size_t)i * n + k] = aeroel__cxv(hs[(size_t)i * n + k], 0.0);
+                    for (k = 0; k < n; k++) T[(size_t)i * (size_t)n + (size_t)k] = aeroel__cxv(hs[(size_t)i * (size_t)n + (size_t)k], 0.0);
                     /* lambda nudged by eps max|a| keeps the solve regular */
-                    T[(size_t)i * n + i].re -= wr[j] + shift;
-                    T[(size_t)i * n + i].im -= wi[j];
+                    T[(size_t)i * (size_t)n + (size_t)i].re -= wr[j] + shift;
+                    T[(size_t)i * (size_t)n + (size_t)i].im -= wi[j];
                     /* the start: the current vector, or (first step) a
                        generic one, since a wrong vector is often nearly the
                        vector of another eigenvalue and has no component to
                        amplify */
-                    x[i] = it ? aeroel__cxv(v[(size_t)i * ldv + j], w == 2 ? v[(size_t)i * ldv + j + 1] : 0.0)
+                    x[i] = it ? aeroel__cxv(v[(size_t)i * (size_t)ldv + (size_t)j], w == 2 ? v[(size_t)i * (size_t)ldv + (size_t)j + 1] : 0.0)
                               : aeroel__cxv(1.0 + 0.1 * i / n, 0.0);
                 }
                 /* pivots below eps max|a| (max|a| ~ 1 here) are raised to it */
@@ -5676,17 +5676,17 @@ AEROEL_DEF int aeroel_eig(int n, const double *a, int lda, double *wr,
                 nrm = sqrt(nrm);
                 if (!(nrm > 0.0) || !aeroel__finite(nrm)) break;
                 for (i = 0; i < n; i++) {   /* keep the old columns to compare */
-                    v2[2 * (size_t)i] = v[(size_t)i * ldv + j];
-                    v2[2 * i + 1] = w == 2 ? v[(size_t)i * ldv + j + 1] : 0.0;
-                    v[(size_t)i * ldv + j] = x[i].re / nrm;
-                    if (w == 2) v[(size_t)i * ldv + j + 1] = x[i].im / nrm;
+                    v2[2 * (size_t)i] = v[(size_t)i * (size_t)ldv + (size_t)j];
+                    v2[2 * i + 1] = w == 2 ? v[(size_t)i * (size_t)ldv + (size_t)j + 1] : 0.0;
+                    v[(size_t)i * (size_t)ldv + (size_t)j] = x[i].re / nrm;
+                    if (w == 2) v[(size_t)i * (size_t)ldv + (size_t)j + 1] = x[i].im / nrm;
                 }
                 r2 = aeroel__eig_residual(n, hs, wr, wi, v, ldv, j);
                 if (!(r2 < r1)) {           /* no better: put the old one back */
                     for (i = 0; i < n; i++) {
                         xr[0] = v2[2 * (size_t)i]; xr[1] = v2[2 * (size_t)i + 1];
-                        v[(size_t)i * ldv + j] = xr[0];
-                        if (w == 2) v[(size_t)i * ldv + j + 1] = xr[1];
+                        v[(size_t)i * (size_t)ldv + (size_t)j] = xr[0];
+                        if (w == 2) v[(size_t)i * (size_t)ldv + (size_t)j + 1] = xr[1];
                     }
                     break;
                 }
@@ -5707,7 +5707,7 @@ done:
     if ((st = aeroel__eig_finite(n, wr, wi)) != AEROEL_OK) return st;
     for (i = 0; i < n; i++)
         for (j = 0; j < n; j++)
-            if (!aeroel__finite(v[(size_t)i * ldv + j])) return AEROEL_ERR_NOCONV;
+            if (!aeroel__finite(v[(size_t)i * (size_t)ldv + (size_t)j])) return AEROEL_ERR_NOCONV;
     return AEROEL_OK;
 }
 
@@ -5746,8 +5746,8 @@ static void aeroel__vec_shares(const aeroel_structure *st, const double *v, int 
     double qr[3 * AEROEL_MAX_FUNCS], qi[3 * AEROEL_MAX_FUNCS], pr[3], pi[3], tot;
     int i, k;
     for (i = 0; i < st->ndof; i++) {
-        qr[i] = v[(size_t)i * ldv + j];
-        qi[i] = cplx ? v[(size_t)i * ldv + j + 1] : 0.0;
+        qr[i] = v[(size_t)i * (size_t)ldv + (size_t)j];
+        qi[i] = cplx ? v[(size_t)i * (size_t)ldv + (size_t)j + 1] : 0.0;
     }
     aeroel_structure_energy(st, qr, pr);
     aeroel_structure_energy(st, qi, pi);
@@ -5777,8 +5777,8 @@ static int aeroel__branch(const aeroel_structure *st, const double *v, int ldv, 
     for (i = 0; i < nd; i++) {          /* u = M q */
         double a = 0.0, b = 0.0;
         for (k = 0; k < nd; k++) {
-            a += st->M[(size_t)i * nd + k] * v[(size_t)k * ldv + j];
-            if (cplx) b += st->M[(size_t)i * nd + k] * v[(size_t)k * ldv + j + 1];
+            a += st->M[(size_t)i * (size_t)nd + (size_t)k] * v[(size_t)k * (size_t)ldv + (size_t)j];
+            if (cplx) b += st->M[(size_t)i * (size_t)nd + (size_t)k] * v[(size_t)k * (size_t)ldv + (size_t)j + 1];
         }
         ur[i] = a; ui[i] = b;
     }
@@ -5786,8 +5786,8 @@ static int aeroel__branch(const aeroel_structure *st, const double *v, int ldv, 
     for (k = 0; k < nd; k++) {          /* the modes are M-orthonormal */
         double cr = 0.0, ci = 0.0, e;
         for (i = 0; i < nd; i++) {
-            cr += md.shapes[(size_t)i * nd + k] * ur[i];
-            ci += md.shapes[(size_t)i * nd + k] * ui[i];
+            cr += md.shapes[(size_t)i * (size_t)nd + (size_t)k] * ur[i];
+            ci += md.shapes[(size_t)i * (size_t)nd + (size_t)k] * ui[i];
         }
         e = cr * cr + ci * ci;
         tot += e;
@@ -5842,7 +5842,7 @@ static int aeroel__coalescence(aeroel_aeroelastic *ae, double density, double so
     for (i = 0; i < AEROEL__COAL_PATH; i++) mach[i] = m0 + (m1 - m0) * i / (AEROEL__COAL_PATH - 1.0);
     sg = (double *)AEROEL_MALLOC(sizeof(double) * 2 * AEROEL__COAL_PATH * (size_t)nm);
     if (!sg) return AEROEL_ERR_NOMEM;
-    om = sg + (size_t)AEROEL__COAL_PATH * nm;
+    om = sg + (size_t)AEROEL__COAL_PATH * (size_t)nm;
     s_ = aeroel__vg_track(ae, density, sos, AEROEL__COAL_PATH, mach, nm, sg, om, 1.0);
     res->nclassify = AEROEL__COAL_PATH;
     if (s_ == AEROEL_OK) {
@@ -5920,10 +5920,10 @@ static int aeroel__stability(aeroel_aeroelastic *ae, double density, double spee
     AEROEL__TRY(aeroel__check_search(ae, &sr, density, speed_of_sound));
     f.density = density; f.speed_of_sound = speed_of_sound; f.mach = sr.mach_to;
     ns = ae->nstate;
-    A = (double *)AEROEL_MALLOC(sizeof(double) * ((size_t)2 * ns * ns + 4 * (size_t)ns));
+    A = (double *)AEROEL_MALLOC(sizeof(double) * ((size_t)2 * (size_t)ns * (size_t)ns + 4 * (size_t)ns));
     if (!A) return AEROEL_ERR_NOMEM;
-    V = A + (size_t)ns * ns;
-    wr = V + (size_t)ns * ns;
+    V = A + (size_t)ns * (size_t)ns;
+    wr = V + (size_t)ns * (size_t)ns;
     wi = wr + ns;
     lr = wi + ns;              /* the spectrum at the stable end */
     li = lr + ns;
@@ -5938,7 +5938,7 @@ static int aeroel__stability(aeroel_aeroelastic *ae, double density, double spee
         res->nsolves++;
         if (g > tol) { mu = m; found = 1; break; }
         ml = m;
-        memcpy(lr, wr, sizeof(double) * 2 * ns);   /* wr and wi are contiguous */
+        memcpy(lr, wr, sizeof(double) * 2 * (size_t)ns);   /* wr and wi are contiguous */
         if (m >= sr.mach_to) break;
     }
     if (!found) { res->type = AEROEL_STABLE; goto done; }     /* none in range: a result */
@@ -5983,7 +5983,7 @@ static int aeroel__stability(aeroel_aeroelastic *ae, double density, double spee
                 side = 1;
             } else {
                 ml = mt; vr = wr[i]; vi = wi[i]; gl = vr;
-                memcpy(lr, wr, sizeof(double) * 2 * ns);
+                memcpy(lr, wr, sizeof(double) * 2 * (size_t)ns);
                 if (side == -1) gu *= 0.5;
                 side = -1;
             }
@@ -6014,7 +6014,7 @@ static int aeroel__stability(aeroel_aeroelastic *ae, double density, double spee
          * divergence shape is often mostly bending even when twist drives it */
         double q[3 * AEROEL_MAX_FUNCS], fld[7], et = 0.0, eb = 0.0;
         double tl = tan(ae->wing.sweep_deg * AEROEL__PI / 180.0);
-        for (i = 0; i < ae->ndof; i++) q[i] = V[(size_t)i * ns + k];
+        for (i = 0; i < ae->ndof; i++) q[i] = V[(size_t)i * (size_t)ns + (size_t)k];
         for (i = 0; i <= 32; i++) {
             aeroel_structure_fields(ae->st, q, ae->st->length * i / 32.0, fld);
             et += fld[3] * fld[3];
@@ -6069,21 +6069,21 @@ static int aeroel__critical_mode(aeroel_aeroelastic *ae, double density, double 
         return aeroel__fail(&ae->error, AEROEL_ERR_VALUE, "res", "frequency", 1, res->frequency,
                             "must be finite and not negative");
     ns = ae->nstate;
-    A = (double *)AEROEL_MALLOC(sizeof(double) * ((size_t)2 * ns * ns + 2 * (size_t)ns));
+    A = (double *)AEROEL_MALLOC(sizeof(double) * ((size_t)2 * (size_t)ns * (size_t)ns + 2 * (size_t)ns));
     if (!A) return AEROEL_ERR_NOMEM;
-    V = A + (size_t)ns * ns; wr = V + (size_t)ns * ns; wi = wr + ns;
+    V = A + (size_t)ns * (size_t)ns; wr = V + (size_t)ns * (size_t)ns; wi = wr + ns;
     if ((s_ = aeroel_state_matrix(ae, &f, A, ns)) != AEROEL_OK) goto done;
     if ((s_ = aeroel_eig(ns, A, ns, wr, wi, V, ns)) != AEROEL_OK) goto done;
     k = aeroel__nearest(ns, wr, wi, 0.0, res->type == AEROEL_FLUTTER ? res->frequency : 0.0);
     lambda[0] = wr[k];
     lambda[1] = wi[k];
     for (i = 0; i < ae->ndof; i++) {     /* the largest displacement component */
-        double a = V[(size_t)i * ns + k], b = wi[k] != 0.0 ? V[(size_t)i * ns + k + 1] : 0.0;
+        double a = V[(size_t)i * (size_t)ns + (size_t)k], b = wi[k] != 0.0 ? V[(size_t)i * (size_t)ns + (size_t)k + 1] : 0.0;
         if (a * a + b * b > pm) { pm = a * a + b * b; pr = a; pi = b; }
     }
     if (!(pm > 0.0)) { s_ = AEROEL_ERR_SINGULAR; goto done; }
     for (i = 0; i < ns; i++) {           /* x / (pr + i pi) */
-        double a = V[(size_t)i * ns + k], b = wi[k] != 0.0 ? V[(size_t)i * ns + k + 1] : 0.0;
+        double a = V[(size_t)i * (size_t)ns + (size_t)k], b = wi[k] != 0.0 ? V[(size_t)i * (size_t)ns + (size_t)k + 1] : 0.0;
         xr[i] = (a * pr + b * pi) / pm;
         if (xi) xi[i] = (b * pr - a * pi) / pm;
     }
@@ -6119,7 +6119,7 @@ static double aeroel__mac(int n, const double *M, const double *ar, const double
     } else {
         for (i = 0; i < n; i++)
             for (j = 0; j < n; j++) {
-                double mij = M[(size_t)i * n + j];
+                double mij = M[(size_t)i * (size_t)n + (size_t)j];
                 re += mij * (ar[i] * br[j] + ai[i] * bi[j]);
                 im += mij * (ar[i] * bi[j] - ai[i] * br[j]);
                 aa += mij * (ar[i] * ar[j] + ai[i] * ai[j]);
@@ -6135,8 +6135,8 @@ static void aeroel__column(int n, const double *V, int ldv, const double *wi, in
 {
     int i;
     for (i = 0; i < n; i++) {
-        vr[i] = V[(size_t)i * ldv + c];
-        vi[i] = wi[c] > 0.0 ? V[(size_t)i * ldv + c + 1] : 0.0;
+        vr[i] = V[(size_t)i * (size_t)ldv + (size_t)c];
+        vi[i] = wi[c] > 0.0 ? V[(size_t)i * (size_t)ldv + (size_t)c + 1] : 0.0;
     }
 }
 
@@ -6175,7 +6175,7 @@ static int aeroel__vg_step(aeroel_aeroelastic *ae, aeroel_flow *f, double mach, 
             int c = w->cand[j];
             double wk = w->md.omega[k], pr = first ? 0.0 : w->pvr[k], pi = first ? wk : w->pvi[k];
             double reach = 4.0 * (hypot(pr, pi) + wk), lr = w->wr[c], li = w->wi[c];
-            double *m = w->mac + (size_t)k * ns + j;
+            double *m = w->mac + (size_t)k * (size_t)ns + j;
             *m = -1e300;                        /* out of reach */
             if (!(hypot(lr, li) <= reach) || (!first && !(pr == pr))) continue;
             if (first && !(hypot(lr, li - wk) <= 0.3 * wk + 1e-12)) continue;
@@ -6183,7 +6183,7 @@ static int aeroel__vg_step(aeroel_aeroelastic *ae, aeroel_flow *f, double mach, 
             if (first) {
                 double phi[3 * AEROEL_MAX_FUNCS];
                 int i;
-                for (i = 0; i < nd; i++) phi[i] = w->md.shapes[(size_t)i * nd + k];
+                for (i = 0; i < nd; i++) phi[i] = w->md.shapes[(size_t)i * (size_t)nd + (size_t)k];
                 *m = aeroel__mac(nd, ae->st->M, phi, w->zero, w->br, w->bi);
             } else {
                 /* the state-vector correlation, less a quarter of the step
@@ -6191,7 +6191,7 @@ static int aeroel__vg_step(aeroel_aeroelastic *ae, aeroel_flow *f, double mach, 
                    look alike (a heavily damped pair splitting on the real
                    axis) the nearer one continues the branch, whatever the
                    round-off in their vectors */
-                *m = aeroel__mac(ns, NULL, w->tr + (size_t)k * ns, w->ti + (size_t)k * ns, w->br, w->bi) -
+                *m = aeroel__mac(ns, NULL, w->tr + (size_t)k * (size_t)ns, w->ti + (size_t)k * (size_t)ns, w->br, w->bi) -
                      0.25 * hypot(lr - pr, li - pi) / (hypot(pr, pi) + wk);
             }
         }
@@ -6202,8 +6202,8 @@ static int aeroel__vg_step(aeroel_aeroelastic *ae, aeroel_flow *f, double mach, 
         for (k = 0; k < nmodes; k++) {
             if (w->assigned[k] >= 0) continue;
             for (j = 0; j < ncand; j++)
-                if (!w->used[j] && w->mac[(size_t)k * ns + j] > best) {
-                    best = w->mac[(size_t)k * ns + j]; bk = k; bj = j;
+                if (!w->used[j] && w->mac[(size_t)k * (size_t)ns + (size_t)j] > best) {
+                    best = w->mac[(size_t)k * (size_t)ns + (size_t)j]; bk = k; bj = j;
                 }
         }
         if (bk < 0) break;
@@ -6220,7 +6220,7 @@ static int aeroel__vg_step(aeroel_aeroelastic *ae, aeroel_flow *f, double mach, 
         c = w->cand[w->assigned[k]];
         w->pvr[k] = w->wr[c];
         w->pvi[k] = w->wi[c];
-        aeroel__column(ns, w->V, ns, w->wi, c, w->tr + (size_t)k * ns, w->ti + (size_t)k * ns);
+        aeroel__column(ns, w->V, ns, w->wi, c, w->tr + (size_t)k * (size_t)ns, w->ti + (size_t)k * (size_t)ns);
     }
     return AEROEL_OK;
 }
@@ -6233,8 +6233,8 @@ static int aeroel__vg_track(aeroel_aeroelastic *ae, double density, double speed
     double mcur;
     int ns = ae->nstate, s_ = AEROEL_OK, u, k, sub;
     if ((s_ = aeroel_modes_compute(ae->st, &w.md)) != AEROEL_OK) return s_;
-    w.A = (double *)AEROEL_MALLOC(sizeof(double) * ((size_t)2 * ns * ns + 5 * (size_t)ns +
-                                                    2 * (size_t)ns * nmodes + (size_t)nmodes * ns +
+    w.A = (double *)AEROEL_MALLOC(sizeof(double) * ((size_t)2 * (size_t)ns * (size_t)ns + 5 * (size_t)ns +
+                                                    2 * (size_t)ns * (size_t)nmodes + (size_t)nmodes * (size_t)ns +
                                                     2 * (size_t)nmodes));
     w.cand = (int *)AEROEL_MALLOC(sizeof(int) * (2 * (size_t)ns + (size_t)nmodes));
     if (!w.A || !w.cand) {
@@ -6245,18 +6245,18 @@ static int aeroel__vg_track(aeroel_aeroelastic *ae, double density, double speed
     }
     w.used = w.cand + ns;
     w.assigned = w.used + ns;
-    w.V = w.A + (size_t)ns * ns;
-    w.wr = w.V + (size_t)ns * ns;
+    w.V = w.A + (size_t)ns * (size_t)ns;
+    w.wr = w.V + (size_t)ns * (size_t)ns;
     w.wi = w.wr + ns;
     w.br = w.wi + ns;
     w.bi = w.br + ns;
     w.zero = w.bi + ns;
     w.tr = w.zero + ns;             /* tracked vectors, nmodes x ns */
-    w.ti = w.tr + (size_t)ns * nmodes;
-    w.mac = w.ti + (size_t)ns * nmodes;
-    w.pvr = w.mac + (size_t)nmodes * ns;    /* the branches' last eigenvalues */
+    w.ti = w.tr + (size_t)ns * (size_t)nmodes;
+    w.mac = w.ti + (size_t)ns * (size_t)nmodes;
+    w.pvr = w.mac + (size_t)nmodes * (size_t)ns;    /* the branches' last eigenvalues */
     w.pvi = w.pvr + nmodes;
-    memset(w.zero, 0, sizeof(double) * ns);
+    memset(w.zero, 0, sizeof(double) * (size_t)ns);
     f.density = density; f.speed_of_sound = speed_of_sound;
     /* the start: near zero airspeed (not for the structure alone) */
     mcur = mach[0] > AEROEL__VG_START && ae->wing.model != AEROEL_AERO_NONE ? AEROEL__VG_START : mach[0];
@@ -6270,8 +6270,8 @@ static int aeroel__vg_track(aeroel_aeroelastic *ae, double density, double speed
                                      nmodes, 0, &w);
         if (s_ != AEROEL_OK) break;
         for (k = 0; k < nmodes; k++) {
-            sigma[(size_t)u * nmodes + k] = w.pvr[k];
-            omega[(size_t)u * nmodes + k] = w.pvi[k];
+            sigma[(size_t)u * (size_t)nmodes + (size_t)k] = w.pvr[k];
+            omega[(size_t)u * (size_t)nmodes + (size_t)k] = w.pvi[k];
         }
         mcur = mach[u];
     }
@@ -6350,9 +6350,9 @@ static int aeroel__vg_static(aeroel_aeroelastic *ae, double density, double spee
     f.density = density; f.speed_of_sound = speed_of_sound; f.mach = md;
     if (!(md < INFINITY) || md > top + 0.25 || aeroel__check_flow(ae, &f) != AEROEL_OK) return AEROEL_OK;
     ns = ae->nstate;
-    A = (double *)AEROEL_MALLOC(sizeof(double) * ((size_t)2 * ns * ns + 8 * (size_t)ns));
+    A = (double *)AEROEL_MALLOC(sizeof(double) * ((size_t)2 * (size_t)ns * (size_t)ns + 8 * (size_t)ns));
     if (!A) return AEROEL_ERR_NOMEM;
-    V = A + (size_t)ns * ns; wr = V + (size_t)ns * ns; wi = wr + ns;
+    V = A + (size_t)ns * (size_t)ns; wr = V + (size_t)ns * (size_t)ns; wi = wr + ns;
     x0r = wi + ns; x0i = x0r + ns; tr = x0i + ns; ti = tr + ns; br = ti + ns; bi = br + ns;
     /* the root at the divergence point: the eigenvalue nearest zero */
     if ((s_ = aeroel_state_matrix(ae, &f, A, ns)) != AEROEL_OK) goto done;
@@ -6363,8 +6363,8 @@ static int aeroel__vg_static(aeroel_aeroelastic *ae, double density, double spee
        upwards, in steps of at most 0.02 */
     for (side = -1; side <= 1; side += 2) {
         double mcur = md;
-        memcpy(tr, x0r, sizeof(double) * ns);
-        memcpy(ti, x0i, sizeof(double) * ns);
+        memcpy(tr, x0r, sizeof(double) * (size_t)ns);
+        memcpy(ti, x0i, sizeof(double) * (size_t)ns);
         for (;;) {
             int inext = -1, nsub, sub;
             double mnext = side < 0 ? -INFINITY : INFINITY;
@@ -6424,8 +6424,8 @@ static double aeroel__cmac(int n, const double *M, const double *a, const double
     for (i = 0; i < n; i++) {
         double mar = 0.0, mai = 0.0;
         for (j = 0; j < n; j++) {
-            mar += M[(size_t)i * n + j] * a[2 * j];
-            mai += M[(size_t)i * n + j] * a[2 * j + 1];
+            mar += M[(size_t)i * (size_t)n + (size_t)j] * a[2 * j];
+            mai += M[(size_t)i * (size_t)n + (size_t)j] * a[2 * j + 1];
         }
         aa += a[2 * i] * mar + a[2 * i + 1] * mai;
         bb += b[2 * i] * Mb[2 * i] + b[2 * i + 1] * Mb[2 * i + 1];
@@ -6440,7 +6440,7 @@ static void aeroel__rmatvec2(int n, const double *M, const double *x, double *y)
     int i, j;
     for (i = 0; i < n; i++) {
         double sr = 0.0, si = 0.0;
-        for (j = 0; j < n; j++) { sr += M[(size_t)i * n + j] * x[2 * j]; si += M[(size_t)i * n + j] * x[2 * j + 1]; }
+        for (j = 0; j < n; j++) { sr += M[(size_t)i * (size_t)n + (size_t)j] * x[2 * j]; si += M[(size_t)i * (size_t)n + (size_t)j] * x[2 * j + 1]; }
         y[2 * i] = sr; y[2 * i + 1] = si;
     }
 }
@@ -6503,19 +6503,19 @@ static int aeroel__ctrack_step(aeroel__ctrack *c, double mb, int depth, int accu
         aeroel_rational_info inf;
         l[0] = a0 * c->lam[2 * k] + a1 * c->lamp[2 * k] + a2 * c->lamp2[2 * k];
         l[1] = a0 * c->lam[2 * k + 1] + a1 * c->lamp[2 * k + 1] + a2 * c->lamp2[2 * k + 1];
-        memcpy(c->nx + (size_t)2 * nd * k, c->x + (size_t)2 * nd * k, sizeof(double) * 2 * nd);
-        s_ = aeroel__rat_newton(c->rt, l, accurate ? AEROEL__TRACK_RTOL : 1e-3, c->nx + (size_t)2 * nd * k, NULL,
+        memcpy(c->nx + (size_t)2 * (size_t)nd * (size_t)k, c->x + (size_t)2 * (size_t)nd * (size_t)k, sizeof(double) * 2 * (size_t)nd);
+        s_ = aeroel__rat_newton(c->rt, l, accurate ? AEROEL__TRACK_RTOL : 1e-3, c->nx + (size_t)2 * (size_t)nd * (size_t)k, NULL,
                                 &inf, 0);
         c->nfac += inf.factorizations;
         if (s_ == AEROEL_ERR_NOCONV) ok = 0;
         else if (s_ != AEROEL_OK) return s_;
-        else aeroel__rmatvec2(nd, c->ae->st->M, c->nx + (size_t)2 * nd * k, c->Mx + (size_t)2 * nd * k);
+        else aeroel__rmatvec2(nd, c->ae->st->M, c->nx + (size_t)2 * (size_t)nd * (size_t)k, c->Mx + (size_t)2 * (size_t)nd * (size_t)k);
     }
     for (k = 0; k < nm && ok; k++) {      /* a root below the real axis: its conjugate */
-        double *l = c->nl + 2 * k, *x = c->nx + (size_t)2 * nd * k;
+        double *l = c->nl + 2 * k, *x = c->nx + (size_t)2 * (size_t)nd * (size_t)k;
         if (l[1] < 0.0) {
             l[1] = -l[1];
-            for (j = 0; j < nd; j++) { x[2 * j + 1] = -x[2 * j + 1]; c->Mx[(size_t)2 * nd * k + 2 * j + 1] *= -1.0; }
+            for (j = 0; j < nd; j++) { x[2 * j + 1] = -x[2 * j + 1]; c->Mx[(size_t)2 * (size_t)nd * (size_t)k + (size_t)(2 * j) + 1] *= -1.0; }
         }
         for (j = 0; j < k && ok; j++)     /* two branches on one root */
             if (hypot(l[0] - c->nl[2 * j], l[1] - c->nl[2 * j + 1]) <= 1e-6 * hypot(l[0], l[1])) ok = 0;
@@ -6524,8 +6524,8 @@ static int aeroel__ctrack_step(aeroel__ctrack *c, double mb, int depth, int accu
         double lr = c->lam[2 * k], li = c->lam[2 * k + 1], scale = hypot(lr, li) + c->md.omega[k];
         for (j = 0; j < nm; j++) {
             double *l = c->nl + 2 * j;
-            double q = aeroel__cmac(nd, c->ae->st->M, c->x + (size_t)2 * nd * k, c->nx + (size_t)2 * nd * j,
-                                    c->Mx + (size_t)2 * nd * j);
+            double q = aeroel__cmac(nd, c->ae->st->M, c->x + (size_t)2 * (size_t)nd * (size_t)k, c->nx + (size_t)2 * (size_t)nd * (size_t)j,
+                                    c->Mx + (size_t)2 * (size_t)nd * (size_t)j);
             c->sc[k * nm + j] = q - 0.25 * hypot(l[0] - lr, l[1] - li) / scale;
             if (j == k && depth < AEROEL__COAL_HALVINGS && q < 0.5) ok = 0;
         }
@@ -6559,11 +6559,11 @@ static int aeroel__ctrack_step(aeroel__ctrack *c, double mb, int depth, int accu
         if ((s_ = aeroel__ctrack_step(c, 0.5 * (m0 + mb), depth + 1, 0)) != AEROEL_OK) return s_;
         return aeroel__ctrack_step(c, mb, depth + 1, accurate);
     }
-    memcpy(c->lamp2, c->lamp, sizeof(double) * 2 * nm);
-    memcpy(c->lamp, c->lam, sizeof(double) * 2 * nm);
+    memcpy(c->lamp2, c->lamp, sizeof(double) * 2 * (size_t)nm);
+    memcpy(c->lamp, c->lam, sizeof(double) * 2 * (size_t)nm);
     c->mprev2 = c->mprev;
-    memcpy(c->lam, c->nl, sizeof(double) * 2 * nm);
-    memcpy(c->x, c->nx, sizeof(double) * 2 * (size_t)nd * nm);
+    memcpy(c->lam, c->nl, sizeof(double) * 2 * (size_t)nm);
+    memcpy(c->x, c->nx, sizeof(double) * 2 * (size_t)nd * (size_t)nm);
     c->mprev = c->m;
     c->m = mb;
     return AEROEL_OK;
@@ -6579,21 +6579,21 @@ static int aeroel__coal_rational(aeroel_aeroelastic *ae, aeroel_rational *rt, ae
     res->gap_start = res->gap_onset = INFINITY;
     if (!(m1 > m0)) return AEROEL_OK;
     if ((s_ = aeroel_modes_compute(ae->st, &c.md)) != AEROEL_OK) return s_;
-    mem = (double *)AEROEL_MALLOC(sizeof(double) * (8 * (size_t)nm + 8 * (size_t)nd * nm));
+    mem = (double *)AEROEL_MALLOC(sizeof(double) * (8 * (size_t)nm + 8 * (size_t)nd * (size_t)nm));
     if (!mem) { aeroel_modes_free(&c.md); return AEROEL_ERR_NOMEM; }
     c.ae = ae; c.rt = rt; c.f = f; c.nm = nm; c.nd = nd; c.nfac = 0;
     c.lam = mem; c.lamp = c.lam + 2 * nm; c.lamp2 = c.lamp + 2 * nm; c.nl = c.lamp2 + 2 * nm;
-    c.x = c.nl + 2 * nm; c.nx = c.x + (size_t)2 * nd * nm; c.Mx = c.nx + (size_t)2 * nd * nm;
+    c.x = c.nl + 2 * nm; c.nx = c.x + (size_t)2 * (size_t)nd * (size_t)nm; c.Mx = c.nx + (size_t)2 * (size_t)nd * (size_t)nm;
     /* the start near zero airspeed */
     mcur = m0 > AEROEL__VG_START ? AEROEL__VG_START : m0;
     c.f.mach = mcur;
     if ((s_ = aeroel_rational_form(rt, ae, &c.f)) != AEROEL_OK) goto done;
     for (k = 0; k < nm && s_ == AEROEL_OK; k++) {
-        double *l = c.lam + 2 * k, *x = c.x + (size_t)2 * nd * k, wk0 = c.md.omega[k];
+        double *l = c.lam + 2 * k, *x = c.x + (size_t)2 * (size_t)nd * (size_t)k, wk0 = c.md.omega[k];
         aeroel_rational_info inf;
         l[0] = 0.0; l[1] = wk0;
-        for (i = 0; i < nd; i++) { x[2 * i] = c.md.shapes[(size_t)i * nd + k]; x[2 * i + 1] = 0.0; }
-        memcpy(c.nx, x, sizeof(double) * 2 * nd);
+        for (i = 0; i < nd; i++) { x[2 * i] = c.md.shapes[(size_t)i * (size_t)nd + (size_t)k]; x[2 * i + 1] = 0.0; }
+        memcpy(c.nx, x, sizeof(double) * 2 * (size_t)nd);
         s_ = aeroel__rat_newton(rt, l, AEROEL__TRACK_RTOL, x, NULL, &inf, 0);
         c.nfac += inf.factorizations;
         if (s_ == AEROEL_ERR_NOCONV) { s_ = 1; break; }
@@ -6606,8 +6606,8 @@ static int aeroel__coal_rational(aeroel_aeroelastic *ae, aeroel_rational *rt, ae
             if (hypot(l[0] - c.lam[2 * i], l[1] - c.lam[2 * i + 1]) <= 1e-6 * hypot(l[0], l[1])) s_ = 1;
     }
     if (s_ != AEROEL_OK) goto done;
-    memcpy(c.lamp, c.lam, sizeof(double) * 2 * nm);
-    memcpy(c.lamp2, c.lam, sizeof(double) * 2 * nm);
+    memcpy(c.lamp, c.lam, sizeof(double) * 2 * (size_t)nm);
+    memcpy(c.lamp2, c.lam, sizeof(double) * 2 * (size_t)nm);
     c.m = c.mprev = c.mprev2 = mcur;
     for (u = 0; u < AEROEL__COAL_PATH && s_ == AEROEL_OK; u++) {
         double mu = m0 + (m1 - m0) * u / (AEROEL__COAL_PATH - 1.0);
@@ -6668,7 +6668,7 @@ static int aeroel__rat_cross(aeroel_aeroelastic *ae, aeroel_rational *rt, aeroel
         t = (mt - c->ml) / (c->mu - c->ml);
         pr = c->ll[0] + t * (c->lu[0] - c->ll[0]); pi_ = c->ll[1] + t * (c->lu[1] - c->ll[1]);
         xn = t < 0.5 ? c->xl : c->xu;
-        memcpy(xt, xn, sizeof(double) * 2 * nd);
+        memcpy(xt, xn, sizeof(double) * 2 * (size_t)nd);
         lt[0] = pr; lt[1] = pi_;
         f.mach = mt;
         if ((s_ = aeroel_rational_form(rt, ae, &f)) != AEROEL_OK) return s_;
@@ -6683,12 +6683,12 @@ static int aeroel__rat_cross(aeroel_aeroelastic *ae, aeroel_rational *rt, aeroel
             return 1;
         if (lt[0] > 0.0) {
             c->mu = mt; c->lu[0] = lt[0]; c->lu[1] = lt[1]; gu = c->gu = lt[0];
-            memcpy(c->xu, xt, sizeof(double) * 2 * nd);
+            memcpy(c->xu, xt, sizeof(double) * 2 * (size_t)nd);
             if (side == 1) gl *= 0.5;
             side = 1;
         } else {
             c->ml = mt; c->ll[0] = lt[0]; c->ll[1] = lt[1]; gl = c->gl = lt[0];
-            memcpy(c->xl, xt, sizeof(double) * 2 * nd);
+            memcpy(c->xl, xt, sizeof(double) * 2 * (size_t)nd);
             if (side == -1) gu *= 0.5;
             side = -1;
         }
@@ -6740,7 +6740,7 @@ static int aeroel__boundary_rational(aeroel_aeroelastic *ae, aeroel_flow f, cons
     for (j = 0; j < nc; j++) {
         aeroel__cross *c = cr + j;
         int ic = cand[j];
-        c->xl = w + (4 + 4 * (size_t)j) * nd;
+        c->xl = w + (4 + 4 * (size_t)j) * (size_t)nd;
         c->xu = c->xl + 2 * nd;
         c->ml = ml; c->mu = mu;
         c->cplx = wi[ic] != 0.0;
@@ -6764,7 +6764,7 @@ static int aeroel__boundary_rational(aeroel_aeroelastic *ae, aeroel_flow f, cons
             aeroel__cross c0 = *c;
             double used[3][2];
             int att, ok = 0;
-            memcpy(x0, c->xu, sizeof(double) * 2 * nd);
+            memcpy(x0, c->xu, sizeof(double) * 2 * (size_t)nd);
             for (att = 0; att < 3 && !ok; att++) {
                 double best = INFINITY;
                 int k, q;
@@ -6780,9 +6780,9 @@ static int aeroel__boundary_rational(aeroel_aeroelastic *ae, aeroel_flow f, cons
                 if (i < 0) break;
                 used[att][0] = lr[i]; used[att][1] = li[i];
                 *c = c0;
-                memcpy(c->xu, x0, sizeof(double) * 2 * nd);
+                memcpy(c->xu, x0, sizeof(double) * 2 * (size_t)nd);
                 c->ll[0] = lr[i]; c->ll[1] = li[i];
-                memset(c->xl, 0, sizeof(double) * 2 * nd);
+                memset(c->xl, 0, sizeof(double) * 2 * (size_t)nd);
                 f.mach = ml;
                 if ((s_ = aeroel_rational_form(&rt, ae, &f)) != AEROEL_OK) goto done;
                 s_ = aeroel__rat_newton(&rt, c->ll, 1e-10, c->xl, NULL, &inf, 0);
@@ -6879,7 +6879,7 @@ static int aeroel__steady_aero(aeroel_aeroelastic *ae, const aeroel_flow *f, dou
     aeroel__loads ld;
     double Un, qn, kst[2][4];
     int nd = ae->ndof, t, c, g, i, s_;
-    size_t nn = (size_t)nd * nd, x;
+    size_t nn = (size_t)nd * (size_t)nd, x;
     if ((s_ = aeroel__load_coeffs(&ae->wing, ae->st->length, f, &ld)) != AEROEL_OK) return s_;
     Un = f->mach * f->speed_of_sound * cos(ae->wing.sweep_deg * AEROEL__PI / 180.0);
     qn = 0.5 * f->density * Un * Un;
@@ -6907,7 +6907,7 @@ static int aeroel__steady_aero(aeroel_aeroelastic *ae, const aeroel_flow *f, dou
 static int aeroel__qdiv(aeroel_aeroelastic *ae, const aeroel_flow *f, double *work, double *qd)
 {
     int nd = ae->ndof, i, s_;
-    size_t nn = (size_t)nd * nd;
+    size_t nn = (size_t)nd * (size_t)nd;
     double *L = work, *R = work + nn, *wr = R + nn, *wi = wr + nd, mu = 0.0;
     if ((s_ = aeroel__steady_aero(ae, f, R)) != AEROEL_OK) return s_;
     memcpy(L, ae->st->K, sizeof(double) * nn);
@@ -6933,7 +6933,7 @@ static int aeroel__divergence(aeroel_aeroelastic *ae, double density, double spe
     f.density = density; f.speed_of_sound = speed_of_sound; f.mach = 0.5;
     AEROEL__TRY(aeroel__check_flow_model(ae->wing.model, &f, NULL, NULL, &ae->error));
     nd = ae->ndof;
-    work = (double *)AEROEL_MALLOC(sizeof(double) * (2 * (size_t)nd * nd + 2 * (size_t)nd));
+    work = (double *)AEROEL_MALLOC(sizeof(double) * (2 * (size_t)nd * (size_t)nd + 2 * (size_t)nd));
     if (!work) return AEROEL_ERR_NOMEM;
     cl = cos(ae->wing.sweep_deg * AEROEL__PI / 180.0);
     if (ae->wing.model == AEROEL_AERO_INCOMPRESSIBLE) {
@@ -7013,7 +7013,7 @@ static int aeroel__pk_aero(const aeroel_aeroelastic *ae, const aeroel_flow *f, d
     double al_k[4] = {0}, al_d[4] = {0}, Q_k[4] = {0}, Q_d[4] = {0};
     aeroel__cx r[4], F[4], Fr[4], cf[2][4];
     int nd = ae->ndof, i, j, t, st;
-    size_t nn = (size_t)nd * nd, x;
+    size_t nn = (size_t)nd * (size_t)nd, x;
     if ((st = aeroel_lift_slope(wg, ae->st->length, f->mach, &cla)) != AEROEL_OK) return st;
     if (wg->model == AEROEL_AERO_COMPRESSIBLE)
         mi = f->mach * (wg->indicial_mach == AEROEL_MACH_NORMAL ? cos(lam) : 1.0);
@@ -7061,7 +7061,7 @@ static int aeroel__pk_aero(const aeroel_aeroelastic *ae, const aeroel_flow *f, d
                 for (i = 0; i < nd; i++) {
                     double gi = w * ld.tip[t][c] * Nt[t][i];
                     if (gi != 0.0)
-                        for (j = 0; j < nd; j++) Qa[(size_t)i * nd + j].im += gi * Nt[c][j];
+                        for (j = 0; j < nd; j++) Qa[(size_t)i * (size_t)nd + (size_t)j].im += gi * Nt[c][j];
                 }
     }
     for (i = 0; i < (int)nn; i++)
@@ -7079,7 +7079,7 @@ static int aeroel__pk_root(const aeroel_aeroelastic *ae, const aeroel_flow *f, a
 {
     const aeroel_structure *st = ae->st;
     int nd = ae->ndof, outer, inner, i, j, imax = 0, s_;
-    size_t nn = (size_t)nd * nd;
+    size_t nn = (size_t)nd * (size_t)nd;
     aeroel__cx *Qa = work, *T = work + nn, *u = work + 2 * nn;
     double wprev = -1.0, xm = 0.0;
     for (i = 0; i < nd; i++)
@@ -7096,10 +7096,10 @@ static int aeroel__pk_root(const aeroel_aeroelastic *ae, const aeroel_flow *f, a
             for (i = 0; i < nd; i++) {      /* T = p^2 M + K - Qa; u = 2 p M x */
                 aeroel__cx ui = aeroel__cxv(0.0, 0.0);
                 for (j = 0; j < nd; j++) {
-                    double m = st->M[(size_t)i * nd + j];
+                    double m = st->M[(size_t)i * (size_t)nd + (size_t)j];
                     aeroel__cx v = aeroel__cxs(p2, m);
-                    v.re += st->K[(size_t)i * nd + j];
-                    T[(size_t)i * nd + j] = aeroel__cxsub(v, Qa[(size_t)i * nd + j]);
+                    v.re += st->K[(size_t)i * (size_t)nd + (size_t)j];
+                    T[(size_t)i * (size_t)nd + (size_t)j] = aeroel__cxsub(v, Qa[(size_t)i * (size_t)nd + (size_t)j]);
                     ui = aeroel__cxadd(ui, aeroel__cxs(aeroel__cxmul(tp, xv[j]), m));
                 }
                 u[i] = ui;
@@ -7151,13 +7151,13 @@ static int aeroel__flutter_pk(aeroel_aeroelastic *ae, double density, double spe
     nd = ae->ndof;
     if ((s_ = aeroel_modes_compute(ae->st, &md)) != AEROEL_OK) return s_;
     nb = nd < NB ? nd : NB;
-    mem = (aeroel__cx *)AEROEL_MALLOC(sizeof(aeroel__cx) * (2 * (size_t)NB * nd + 2 * (size_t)nd * nd + nd));
+    mem = (aeroel__cx *)AEROEL_MALLOC(sizeof(aeroel__cx) * (2 * (size_t)NB * (size_t)nd + 2 * (size_t)nd * (size_t)nd + (size_t)nd));
     if (!mem) { aeroel_modes_free(&md); return AEROEL_ERR_NOMEM; }
-    xb = mem; xs = xb + (size_t)NB * nd; work = xs + (size_t)NB * nd;
+    xb = mem; xs = xb + (size_t)NB * (size_t)nd; work = xs + (size_t)NB * (size_t)nd;
     /* the branches start from the natural modes in vacuo */
     for (j = 0; j < nb; j++) {
         pb[j] = aeroel__cxv(0.0, md.omega[j]);
-        for (i = 0; i < nd; i++) xb[(size_t)j * nd + i] = aeroel__cxv(md.shapes[(size_t)i * md.count + j], 0.0);
+        for (i = 0; i < nd; i++) xb[(size_t)j * (size_t)nd + (size_t)i] = aeroel__cxv(md.shapes[(size_t)i * (size_t)md.count + (size_t)j], 0.0);
     }
     aeroel_modes_free(&md);
     mprev = sr.mach_from;
@@ -7166,9 +7166,9 @@ static int aeroel__flutter_pk(aeroel_aeroelastic *ae, double density, double spe
         if (m > sr.mach_to) m = sr.mach_to;
         f.mach = m;
         memcpy(ps, pb, sizeof pb);
-        memcpy(xs, xb, sizeof(aeroel__cx) * (size_t)nb * nd);
+        memcpy(xs, xb, sizeof(aeroel__cx) * (size_t)nb * (size_t)nd);
         for (j = 0; j < nb; j++) {
-            if ((s_ = aeroel__pk_root(ae, &f, &pb[j], xb + (size_t)j * nd, work, &res->nsolves)) != AEROEL_OK)
+            if ((s_ = aeroel__pk_root(ae, &f, &pb[j], xb + (size_t)j * (size_t)nd, work, &res->nsolves)) != AEROEL_OK)
                 goto done;
             if (pb[j].re > 1e-10 * (fabs(pb[j].re) + fabs(pb[j].im)) && fabs(pb[j].im) > 0.0 &&
                 (found < 0 || pb[j].re > pb[found].re))
@@ -7193,7 +7193,7 @@ static int aeroel__flutter_pk(aeroel_aeroelastic *ae, double density, double spe
             if (!(mt > ml && mt < mu) || it % 3 == 2) mt = 0.5 * (ml + mu);
             pt = aeroel__cxadd(pl, aeroel__cxs(aeroel__cxsub(pu, pl), (mt - ml) / (mu - ml)));
             f.mach = mt;
-            if ((s_ = aeroel__pk_root(ae, &f, &pt, xb + (size_t)found * nd, work, &res->nsolves)) != AEROEL_OK)
+            if ((s_ = aeroel__pk_root(ae, &f, &pt, xb + (size_t)found * (size_t)nd, work, &res->nsolves)) != AEROEL_OK)
                 goto done;
             if (pt.re > 0.0) {
                 mu = mt; pu = pt; gu = pt.re;
@@ -7214,7 +7214,7 @@ static int aeroel__flutter_pk(aeroel_aeroelastic *ae, double density, double spe
     res->frequency = fabs(pb[found].im);
     {
         double v[2 * 3 * AEROEL_MAX_FUNCS];
-        for (i = 0; i < nd; i++) { v[2 * (size_t)i] = xb[(size_t)found * nd + i].re; v[2 * (size_t)i + 1] = xb[(size_t)found * nd + i].im; }
+        for (i = 0; i < nd; i++) { v[2 * (size_t)i] = xb[(size_t)found * (size_t)nd + (size_t)i].re; v[2 * (size_t)i + 1] = xb[(size_t)found * (size_t)nd + (size_t)i].im; }
         aeroel__vec_shares(ae->st, v, 2, 0, 1, res->share);
         if ((s_ = aeroel__branch(ae->st, v, 2, 0, 1, res)) != AEROEL_OK) goto done;
     }
@@ -7296,10 +7296,10 @@ static int aeroel__resp_check_opt(const aeroel_response_options *o, aeroel_error
 static int aeroel__resp_plan(int ns, const double *A, double *work, const aeroel_response_options *o,
                              aeroel_response_result *res, aeroel_error *e)
 {
-    double *a = work, *wr = work + (size_t)ns * ns, *wi = wr + ns, hlim = INFINITY, rho = 0.0, h;
+    double *a = work, *wr = work + (size_t)ns * (size_t)ns, *wi = wr + ns, hlim = INFINITY, rho = 0.0, h;
     double nsamp, nstep;
     int i, s_, m;
-    memcpy(a, A, sizeof(double) * (size_t)ns * ns);
+    memcpy(a, A, sizeof(double) * (size_t)ns * (size_t)ns);
     if ((s_ = aeroel_eigvals(ns, a, ns, wr, wi)) != AEROEL_OK) return s_;
     for (i = 0; i < ns; i++) {
         double mag = sqrt(wr[i] * wr[i] + wi[i] * wi[i]);
@@ -7367,10 +7367,10 @@ static int aeroel__response_plan(aeroel_aeroelastic *ae, const aeroel_flow *flow
     AEROEL__TRY(aeroel__need_ptr(&ae->error, opt, "opt"));
     AEROEL__TRY(aeroel__resp_check_opt(opt, &ae->error));
     ns = ae->nstate;
-    A = (double *)AEROEL_MALLOC(sizeof(double) * (2 * (size_t)ns * ns + 2 * (size_t)ns));
+    A = (double *)AEROEL_MALLOC(sizeof(double) * (2 * (size_t)ns * (size_t)ns + 2 * (size_t)ns));
     if (!A) return AEROEL_ERR_NOMEM;
     if ((s_ = aeroel_state_matrix(ae, flow, A, ns)) == AEROEL_OK)
-        s_ = aeroel__resp_plan(ns, A, A + (size_t)ns * ns, opt, res, &ae->error);
+        s_ = aeroel__resp_plan(ns, A, A + (size_t)ns * (size_t)ns, opt, res, &ae->error);
     AEROEL_FREE(A);
     return s_;
 }
@@ -7390,8 +7390,8 @@ static void aeroel__tip_vectors(const aeroel_structure *st, double z, double *nv
 {
     double f[AEROEL_MAX_FUNCS];
     int k;
-    memset(nv, 0, sizeof(double) * st->ndof);
-    memset(np, 0, sizeof(double) * st->ndof);
+    memset(nv, 0, sizeof(double) * (size_t)st->ndof);
+    memset(np, 0, sizeof(double) * (size_t)st->ndof);
     aeroel_basis_eval(st->basis_v, st->nfun, st->length, z, f, NULL, NULL);
     for (k = 0; k < st->nfun; k++) nv[st->off_v + k] = f[k];
     aeroel_basis_eval(st->basis_phi, st->nfun, st->length, z, f, NULL, NULL);
@@ -7421,14 +7421,14 @@ AEROEL_DEF int aeroel_response_initial(const aeroel_aeroelastic *ae, const aeroe
         if (ic->tip < 1 || ic->tip > 3) return AEROEL_ERR_VALUE;
         if (!aeroel__finite(ic->tip_deflection) || !aeroel__finite(ic->tip_twist))
             return AEROEL_ERR_NONFINITE;
-        L = (double *)AEROEL_MALLOC(sizeof(double) * ((size_t)nd * nd + 4 * (size_t)nd));
+        L = (double *)AEROEL_MALLOC(sizeof(double) * ((size_t)nd * (size_t)nd + 4 * (size_t)nd));
         if (!L) return AEROEL_ERR_NOMEM;
-        yv = L + (size_t)nd * nd; yp = yv + nd; nv = yp + nd; np = nv + nd;
-        memcpy(L, st->K, sizeof(double) * (size_t)nd * nd);
+        yv = L + (size_t)nd * (size_t)nd; yp = yv + nd; nv = yp + nd; np = nv + nd;
+        memcpy(L, st->K, sizeof(double) * (size_t)nd * (size_t)nd);
         if ((s_ = aeroel_cholesky(nd, L, nd)) != AEROEL_OK) { AEROEL_FREE(L); return s_; }
         aeroel__tip_vectors(st, st->length, nv, np);
-        memcpy(yv, nv, sizeof(double) * nd);   /* K^-1 (unit tip force) */
-        memcpy(yp, np, sizeof(double) * nd);   /* K^-1 (unit tip torque) */
+        memcpy(yv, nv, sizeof(double) * (size_t)nd);   /* K^-1 (unit tip force) */
+        memcpy(yp, np, sizeof(double) * (size_t)nd);   /* K^-1 (unit tip torque) */
         aeroel__chol_solve(nd, L, yv, 1, 1);
         aeroel__chol_solve(nd, L, yp, 1, 1);
         g[0][0] = g[0][1] = g[1][0] = g[1][1] = 0.0;   /* tip flexibility */
@@ -7459,7 +7459,7 @@ AEROEL_DEF int aeroel_response_initial(const aeroel_aeroelastic *ae, const aeroe
         if (!aeroel__finite(ic->amplitude)) return AEROEL_ERR_NONFINITE;
         if (ic->mode < 0 || ic->mode >= nd) return AEROEL_ERR_VALUE;
         if ((s_ = aeroel_modes_compute(st, &md)) != AEROEL_OK) return s_;
-        for (i = 0; i < nd; i++) q[i] = md.shapes[(size_t)i * nd + ic->mode];
+        for (i = 0; i < nd; i++) q[i] = md.shapes[(size_t)i * (size_t)nd + (size_t)ic->mode];
         aeroel_structure_fields(st, q, st->length, fld);
         tipv = md.type[ic->mode] == AEROEL_MODE_TORSION ? fld[3] : fld[0];
         aeroel_modes_free(&md);
@@ -7489,7 +7489,7 @@ static void aeroel__runs_scan(int n, const double *A, aeroel__runs *R, int *nrun
     int i, j, k = 0;
     size_t p = 0;
     for (i = 0; i < n; i++) {
-        const double *r = A + (size_t)i * n;
+        const double *r = A + (size_t)i * (size_t)n;
         if (R) R->rowptr[i] = k;
         j = 0;
         while (j < n) {
@@ -7571,8 +7571,8 @@ static int aeroel__resp_forcing(aeroel__resp *w, double t, double *bvec)
     int nd = w->nd, nl = w->nl, n = st->nfun, q, k, m, g, i, r;
     double *Q = w->Q;
     memset(bvec, 0, sizeof(double) * (size_t)w->ns);
-    memset(Q, 0, sizeof(double) * nd);
-    if (w->gust) memset(w->glag, 0, sizeof(double) * nl);
+    memset(Q, 0, sizeof(double) * (size_t)nd);
+    if (w->gust) memset(w->glag, 0, sizeof(double) * (size_t)nl);
     if (o->forces && (r = o->forces(o->user, t, nd, Q)) != 0) return r;
     if (w->load || w->gust) {
         for (q = 0; q < w->nq; q++) {
@@ -7588,12 +7588,12 @@ static int aeroel__resp_forcing(aeroel__resp *w, double t, double *bvec)
                 /* acts as v0_t = -wg, v0_tt = -wg_t on the loads */
                 L -= ld->d[0][AEROEL__CV] * wg + ld->m[0][AEROEL__CV] * wgt;
                 T -= ld->d[1][AEROEL__CV] * wg + ld->m[1][AEROEL__CV] * wgt;
-                for (m = 0; m < nl; m++) w->glag[m] += w->qw[q] * wg * w->qP[(size_t)q * nl + m];
+                for (m = 0; m < nl; m++) w->glag[m] += w->qw[q] * wg * w->qP[(size_t)q * (size_t)nl + (size_t)m];
             }
             L *= w->qw[q]; T *= w->qw[q];
             for (k = 0; k < n; k++) {
-                Q[st->off_v + k] += L * w->qfv[(size_t)q * n + k];
-                Q[st->off_phi + k] += T * w->qfp[(size_t)q * n + k];
+                Q[st->off_v + k] += L * w->qfv[(size_t)q * (size_t)n + (size_t)k];
+                Q[st->off_phi + k] += T * w->qfp[(size_t)q * (size_t)n + (size_t)k];
             }
         }
     }
@@ -7622,7 +7622,7 @@ static int aeroel__resp_sample(aeroel__resp *w, double t, const double *X, const
     const aeroel__loads *ld = &w->ld;
     int nd = w->nd, nl = w->nl, s, c, j, g, k, m, r;
     for (s = 0; s < w->nst; s++) {
-        const double *f = w->sv + (size_t)s * 5 * nd, *P = w->sP + (size_t)s * nl;
+        const double *f = w->sv + (size_t)s * 5 * (size_t)nd, *P = w->sP + (size_t)s * (size_t)nl;
         double x[5], xt[5], xtt[5], Lf = 0.0, Tf = 0.0, *o = vals + (size_t)s * AEROEL_RESPONSE_NVAL;
         for (c = 0; c < 5; c++) {
             double a = 0.0, b = 0.0, e = 0.0;
@@ -7643,7 +7643,7 @@ static int aeroel__resp_sample(aeroel__resp *w, double t, const double *X, const
         }
         for (g = 0; g < ld->ninput; g++)
             for (k = 0; k < ld->nlag; k++) {
-                const double *wv = X + 2 * (size_t)nd + (size_t)(g * ld->nlag + k) * nl;
+                const double *wv = X + 2 * (size_t)nd + (size_t)(g * ld->nlag + k) * (size_t)nl;
                 double W = 0.0;
                 for (m = 0; m < nl; m++) W += P[m] * wv[m];
                 Lf += ld->e[0][g][k] * W;
@@ -7686,9 +7686,9 @@ static void aeroel__resp_record(aeroel__resp *w, aeroel_response_output *out, in
     }
     if (out->time) out->time[k] = t;
     if (out->values)
-        memcpy(out->values + (size_t)k * w->nst * AEROEL_RESPONSE_NVAL, vals,
+        memcpy(out->values + (size_t)k * (size_t)w->nst * AEROEL_RESPONSE_NVAL, vals,
                sizeof(double) * (size_t)w->nst * AEROEL_RESPONSE_NVAL);
-    if (out->states) memcpy(out->states + (size_t)k * w->ns, X, sizeof(double) * (size_t)w->ns);
+    if (out->states) memcpy(out->states + (size_t)k * (size_t)w->ns, X, sizeof(double) * (size_t)w->ns);
 }
 
 static int aeroel__response(aeroel_aeroelastic *ae, const aeroel_flow *flow,
@@ -7733,7 +7733,7 @@ static int aeroel__response(aeroel_aeroelastic *ae, const aeroel_flow *flow,
             AEROEL__TRY(aeroel__need_finite(&ae->error, NULL, name, ic->state[i]));
         }
     ns = ae->nstate; nd = ae->ndof; nl = ae->nleg; n = st->nfun; nst = out->nstation;
-    nn = (size_t)ns * ns;
+    nn = (size_t)ns * (size_t)ns;
     memset(&w, 0, sizeof w);
     memset(&R, 0, sizeof R);
     /* the state matrix, its spectrum, the step and the sample count */
@@ -7758,22 +7758,22 @@ static int aeroel__response(aeroel_aeroelastic *ae, const aeroel_flow *flow,
     nq = w.nq = (w.load || w.gust) ? (opt->nquad > 0 ? opt->nquad : 2 * n + 8) : 0;
     /* one block for the rest */
     aeroel__runs_scan(ns, A, NULL, &nrun, &nval);
-    nbuf = 9 * (size_t)ns + (size_t)nd * nd + nd + nl + 2 * (size_t)nq + 2 * (size_t)nq * n +
-           (size_t)nq * nl + (size_t)nst * (5 * (size_t)nd + nl + 2 * (size_t)AEROEL_RESPONSE_NVAL) + nval;
+    nbuf = 9 * (size_t)ns + (size_t)nd * (size_t)nd + (size_t)nd + (size_t)nl + 2 * (size_t)nq + 2 * (size_t)nq * (size_t)n +
+           (size_t)nq * (size_t)nl + (size_t)nst * (5 * (size_t)nd + (size_t)nl + 2 * (size_t)AEROEL_RESPONSE_NVAL) + nval;
     buf = (double *)AEROEL_MALLOC(sizeof(double) * nbuf);
     R.rowptr = (int *)AEROEL_MALLOC(sizeof(int) * ((size_t)ns + 1 + 2 * (size_t)nrun));
     if (!buf || !R.rowptr) { s_ = AEROEL_ERR_NOMEM; goto done; }
     p = buf;
     X = p; p += ns; Xs = p; p += ns; k1 = p; p += ns; k2 = p; p += ns; k3 = p; p += ns;
     k4 = p; p += ns; bc = p; p += ns; bh = p; p += ns; bn = p; p += ns;
-    w.Lm = p; p += (size_t)nd * nd;
+    w.Lm = p; p += (size_t)nd * (size_t)nd;
     w.Q = p; p += nd;
     w.glag = p; p += nl;
     w.qz = p; p += nq; w.qw = p; p += nq;
-    w.qfv = p; p += (size_t)nq * n; w.qfp = p; p += (size_t)nq * n;
-    w.qP = p; p += (size_t)nq * nl;
-    w.sv = p; p += (size_t)nst * 5 * nd;
-    w.sP = p; p += (size_t)nst * nl;
+    w.qfv = p; p += (size_t)nq * (size_t)n; w.qfp = p; p += (size_t)nq * (size_t)n;
+    w.qP = p; p += (size_t)nq * (size_t)nl;
+    w.sv = p; p += (size_t)nst * 5 * (size_t)nd;
+    w.sP = p; p += (size_t)nst * (size_t)nl;
     w.ref = p; p += (size_t)nst * AEROEL_RESPONSE_NVAL;
     vals = p; p += (size_t)nst * AEROEL_RESPONSE_NVAL;
     R.val = p;
@@ -7782,10 +7782,10 @@ static int aeroel__response(aeroel_aeroelastic *ae, const aeroel_flow *flow,
     aeroel__runs_scan(ns, A, &R, &nrun, &nval);
     if ((s_ = aeroel_response_initial(ae, ic, X)) != AEROEL_OK) goto done;
     /* M_s - F_m, the mass the forcing sees (as in aeroel_state_matrix) */
-    memcpy(w.Lm, st->M, sizeof(double) * (size_t)nd * nd);
+    memcpy(w.Lm, st->M, sizeof(double) * (size_t)nd * (size_t)nd);
     for (t = 0; t < 2; t++)
         for (c = 0; c < 4; c++) {
-            const double *S = ae->mem + (size_t)(t * 4 + c) * nd * nd;
+            const double *S = ae->mem + (size_t)(t * 4 + c) * (size_t)nd * (size_t)nd;
             double mm = w.ld.m[t][c];
             if (mm != 0.0)
                 for (i = 0; i < nd * nd; i++) w.Lm[i] -= mm * S[i];
@@ -7806,18 +7806,18 @@ static int aeroel__response(aeroel_aeroelastic *ae, const aeroel_flow *flow,
             double z = 0.5 * st->length * (1.0 + xx[q]);
             w.qz[q] = z;
             w.qw[q] = 0.5 * st->length * ww[q];
-            aeroel_basis_eval(st->basis_v, n, st->length, z, w.qfv + (size_t)q * n, NULL, NULL);
-            aeroel_basis_eval(st->basis_phi, n, st->length, z, w.qfp + (size_t)q * n, NULL, NULL);
+            aeroel_basis_eval(st->basis_v, n, st->length, z, w.qfv + (size_t)q * (size_t)n, NULL, NULL);
+            aeroel_basis_eval(st->basis_phi, n, st->length, z, w.qfp + (size_t)q * (size_t)n, NULL, NULL);
             Pl[0] = 1.0; Pl[1] = xx[q];
             for (m = 1; m + 1 < nl; m++) Pl[m + 1] = ((2.0 * m + 1.0) * xx[q] * Pl[m] - m * Pl[m - 1]) / (m + 1.0);
-            memcpy(w.qP + (size_t)q * nl, Pl, sizeof(double) * nl);
+            memcpy(w.qP + (size_t)q * (size_t)nl, Pl, sizeof(double) * (size_t)nl);
         }
         if (tmp) AEROEL_FREE(tmp);
     }
     /* the output functionals at the stations */
-    memset(w.sv, 0, sizeof(double) * (size_t)nst * 5 * nd);
+    memset(w.sv, 0, sizeof(double) * (size_t)nst * 5 * (size_t)nd);
     for (s = 0; s < nst; s++) {
-        double *fv = w.sv + (size_t)s * 5 * nd, xi = 2.0 * out->z[s] / st->length - 1.0;
+        double *fv = w.sv + (size_t)s * 5 * (size_t)nd, xi = 2.0 * out->z[s] / st->length - 1.0;
         aeroel_basis_eval(st->basis_v, n, st->length, out->z[s], f, df, NULL);
         for (i = 0; i < n; i++) {
             fv[0 * nd + st->off_v + i] = f[i];
@@ -7835,13 +7835,13 @@ static int aeroel__response(aeroel_aeroelastic *ae, const aeroel_flow *flow,
         }
         Pl[0] = 1.0; Pl[1] = xi;
         for (m = 1; m + 1 < nl; m++) Pl[m + 1] = ((2.0 * m + 1.0) * xi * Pl[m] - m * Pl[m - 1]) / (m + 1.0);
-        memcpy(w.sP + (size_t)s * nl, Pl, sizeof(double) * nl);
+        memcpy(w.sP + (size_t)s * (size_t)nl, Pl, sizeof(double) * (size_t)nl);
     }
     /* ---- the time loop: no allocation below ---- */
     h = res->step;
     ks = 0;
     if (w.forced) { if ((s_ = aeroel__resp_forcing(&w, 0.0, bc)) != AEROEL_OK) goto done; }
-    else memset(bc, 0, sizeof(double) * ns);
+    else memset(bc, 0, sizeof(double) * (size_t)ns);
     for (step = 0;; step++) {
         double t0 = step * h;
         aeroel__runs_mv(&R, X, w.forced ? bc : NULL, k1);

@@ -1,7 +1,8 @@
 #!/bin/sh
 # tests/header_check.sh - aeroel.h compiles warning-free (-Werror) as C99 and
-# as C++, with and without AEROEL_STATIC, under every compiler present, and
-# keeps no writable global state. Prints "N passed, N failed".
+# as C++, with and without AEROEL_STATIC, and as C99 with -Wconversion
+# -Wsign-conversion, under every compiler present, and keeps no writable
+# global state. Prints "N passed, N failed".
 pass=0; fail=0
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 printf '#define AEROEL_IMPLEMENTATION\n#include "aeroel.h"\nint main(void){ return aeroel_strerror(0)[0] == 0; }\n' > "$T/a.c"
@@ -15,6 +16,9 @@ for cc in gcc clang; do
     for st in "" "-DAEROEL_STATIC"; do
         try "$cc C99 $st" $cc -std=c99 -Wall -Wextra -pedantic -Werror -O2 $st -I. -c "$T/a.c" -o "$T/$cc$st.o"
     done
+    # for codes that build with -Wconversion -Wsign-conversion (issue 11)
+    try "$cc C99 -Wconversion -Wsign-conversion" $cc -std=c99 -Wall -Wextra -pedantic \
+        -Wconversion -Wsign-conversion -Werror -O2 -I. -c "$T/a.c" -o "$T/$cc-conv.o"
 done
 for cxx in g++ clang++; do
     command -v $cxx > /dev/null || continue
