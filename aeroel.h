@@ -2055,7 +2055,7 @@ AEROEL_DEF int aeroel_modes_compute(const aeroel_structure *st, aeroel_modes *md
         }
     }
     for (r = 0; r < nd; r++) {
-        double parts[3], tot, qv[3 * AEROEL_MAX_FUNCS], fld[7];
+        double parts[3] = {0.0, 0.0, 0.0}, tot, qv[3 * AEROEL_MAX_FUNCS], fld[7] = {0.0};
         int best = 0;
         if (!(lam[r] > 0.0)) { aeroel_modes_free(md); return AEROEL_ERR_SINGULAR; }
         md->omega[r] = sqrt(lam[r]);
@@ -3595,7 +3595,7 @@ AEROEL_DEF int aeroel_rational_init(aeroel_rational *rt, const aeroel_aeroelasti
     rt->mem = (double *)AEROEL_MALLOC(sizeof(double) * nd_ + sizeof(int) * n);
     if (!rt->mem) return AEROEL_ERR_NOMEM;
     memset(rt->mem, 0, sizeof(double) * nd_);
-    rt->piv = (int *)(rt->mem + nd_);
+    rt->piv = (int *)(void *)((char *)rt->mem + sizeof(double) * nd_);   /* after the doubles */
     rt->ndof = ae->ndof;
     rt->nstate = ae->nstate;
     rt->maxpole = (int)P;
@@ -3621,8 +3621,8 @@ static void aeroel__rat_outer(int nd, const double *A, int lda, int s, int r, do
         double *hk = HK + 2 * (size_t)i * (size_t)nd + part, *hc = HC + 2 * (size_t)i * (size_t)nd + part;
         if (e == 0.0) continue;
         for (j = 0; j < nd; j++) {
-            hk[2 * j] += e * fr[j];
-            hc[2 * j] += e * fr[nd + j];
+            hk[(size_t)(2 * j)] += e * fr[j];
+            hc[(size_t)(2 * j)] += e * fr[nd + j];
         }
     }
 }
@@ -3681,10 +3681,10 @@ AEROEL_DEF int aeroel_rational_form(aeroel_rational *rt, aeroel_aeroelastic *ae,
                       A[(size_t)(c0 + nl) * (size_t)ns + (size_t)c0 + (size_t)nl] == dr))
             return AEROEL_ERR_RANGE;    /* not the block of an oscillating pair */
         for (g = 0; g < rt->npole; g++)  /* an equal pole is merged */
-            if (rt->pole[2 * g] == dr && rt->pole[2 * g + 1] == di) break;
+            if (rt->pole[(size_t)(2 * g)] == dr && rt->pole[2 * g + 1] == di) break;
         if (g == rt->npole) {
             if (g >= rt->maxpole) return AEROEL_ERR_SIZE;
-            rt->pole[2 * g] = dr; rt->pole[2 * g + 1] = di;
+            rt->pole[(size_t)(2 * g)] = dr; rt->pole[2 * g + 1] = di;
             rt->npole++;
         }
         HK = rt->HK + 2 * n2 * (size_t)g;
@@ -3707,7 +3707,7 @@ AEROEL_DEF int aeroel_rational_form(aeroel_rational *rt, aeroel_aeroelastic *ae,
     memcpy(p.T0, rt->RK, sizeof(double) * n2);
     for (g = 0; g < rt->npole; g++) {
         const double *HK = rt->HK + 2 * n2 * (size_t)g, *HC = rt->HC + 2 * n2 * (size_t)g;
-        double dr = rt->pole[2 * g], di = rt->pole[2 * g + 1], w = di != 0.0 ? 2.0 : 1.0;
+        double dr = rt->pole[(size_t)(2 * g)], di = rt->pole[2 * g + 1], w = di != 0.0 ? 2.0 : 1.0;
         double *Nr = p.Nr + n2 * (size_t)g, *Ni = p.Ni + n2 * (size_t)g;
         size_t e;
         for (e = 0; e < n2; e++) {
@@ -3715,10 +3715,10 @@ AEROEL_DEF int aeroel_rational_form(aeroel_rational *rt, aeroel_aeroelastic *ae,
             Ni[e] = HK[2 * e + 1] + dr * HC[2 * e + 1] + di * HC[2 * e];
             p.T0[e] += w * HC[2 * e];
         }
-        p.nrm[2 * g] = aeroel__frob(2 * n2, HK, 1);
+        p.nrm[(size_t)(2 * g)] = aeroel__frob(2 * n2, HK, 1);
         p.nrm[2 * g + 1] = aeroel__frob(2 * n2, HC, 1);
     }
-    p.nrm[2 * rt->maxpole] = aeroel__frob(n2, rt->RK, 1);
+    p.nrm[(size_t)(2 * rt->maxpole)] = aeroel__frob(n2, rt->RK, 1);
     p.nrm[2 * rt->maxpole + 1] = aeroel__frob(n2, rt->RC, 1);
     {
         double dmin = INFINITY;
@@ -3729,7 +3729,7 @@ AEROEL_DEF int aeroel_rational_form(aeroel_rational *rt, aeroel_aeroelastic *ae,
         p.nrm[2 * rt->maxpole + 2] = dmin < INFINITY ? 1e-3 * sqrt(dmin) : 1.0;
     }
     for (i = 0; i < rt->npole; i++)
-        if (!aeroel__finite(p.nrm[2 * i]) || !aeroel__finite(p.nrm[2 * i + 1])) return AEROEL_ERR_NONFINITE;
+        if (!aeroel__finite(p.nrm[(size_t)(2 * i)]) || !aeroel__finite(p.nrm[2 * i + 1])) return AEROEL_ERR_NONFINITE;
     rt->flow = *flow;
     rt->formed = 1;
     return AEROEL_OK;
@@ -3760,7 +3760,7 @@ static void aeroel__rat_eval(const aeroel_rational *rt, const aeroel__ratp *p, d
     for (g = 0; g < rt->npole; g++) {
         const double *Nr = p->Nr + n2 * (size_t)g, *Ni = p->Ni + n2 * (size_t)g;
         const double *HK = rt->HK + 2 * n2 * (size_t)g, *HC = rt->HC + 2 * n2 * (size_t)g;
-        double dr = rt->pole[2 * g], di = rt->pole[2 * g + 1];
+        double dr = rt->pole[(size_t)(2 * g)], di = rt->pole[2 * g + 1];
         /* c1 = 1 / (lambda - d), c2 = 1 / (lambda - conj d) */
         double ar = lr - dr, ai = li - di, q = ar * ar + ai * ai;
         double c1r = ar / q, c1i = -ai / q;
@@ -3806,7 +3806,7 @@ AEROEL_DEF int aeroel_rational_eval(const aeroel_rational *rt, const double lamb
     if (!rt->formed) return AEROEL_ERR_VALUE;
     if (!aeroel__finite(lambda[0]) || !aeroel__finite(lambda[1])) return AEROEL_ERR_NONFINITE;
     for (g = 0; g < rt->npole; g++)
-        if (lambda[0] == rt->pole[2 * g] && fabs(lambda[1]) == rt->pole[2 * g + 1]) return AEROEL_ERR_VALUE;
+        if (lambda[0] == rt->pole[(size_t)(2 * g)] && fabs(lambda[1]) == rt->pole[2 * g + 1]) return AEROEL_ERR_VALUE;
     aeroel__rat_ptrs(rt, &p);
     aeroel__rat_eval(rt, &p, lambda[0], lambda[1], T, dT);
     return AEROEL_OK;
@@ -3841,12 +3841,12 @@ static void aeroel__clu(int n, double *a, int *piv)
         ir = pr / q; ii = -pi / q;
         for (i = k + 1; i < n; i++) {
             double *ri = a + 2 * (size_t)i * (size_t)n, *rk = a + 2 * (size_t)k * (size_t)n;
-            double lr = ri[2 * k] * ir - ri[2 * k + 1] * ii, li = ri[2 * k] * ii + ri[2 * k + 1] * ir;
-            ri[2 * k] = lr; ri[2 * k + 1] = li;
+            double lr = ri[(size_t)(2 * k)] * ir - ri[2 * k + 1] * ii, li = ri[(size_t)(2 * k)] * ii + ri[2 * k + 1] * ir;
+            ri[(size_t)(2 * k)] = lr; ri[2 * k + 1] = li;
             if (lr == 0.0 && li == 0.0) continue;
             for (j = k + 1; j < n; j++) {
-                ri[2 * j] -= lr * rk[2 * j] - li * rk[2 * j + 1];
-                ri[2 * j + 1] -= lr * rk[2 * j + 1] + li * rk[2 * j];
+                ri[(size_t)(2 * j)] -= lr * rk[(size_t)(2 * j)] - li * rk[2 * j + 1];
+                ri[2 * j + 1] -= lr * rk[2 * j + 1] + li * rk[(size_t)(2 * j)];
             }
         }
     }
@@ -3859,58 +3859,58 @@ static void aeroel__clu_solve(int n, const double *a, const int *piv, double *b,
     if (!herm) {
         for (k = 0; k < n; k++)
             if (piv[k] != k) {
-                double t0 = b[2 * k], t1 = b[2 * k + 1];
-                b[2 * k] = b[2 * piv[k]]; b[2 * k + 1] = b[2 * piv[k] + 1];
-                b[2 * piv[k]] = t0; b[2 * piv[k] + 1] = t1;
+                double t0 = b[(size_t)(2 * k)], t1 = b[2 * k + 1];
+                b[(size_t)(2 * k)] = b[(size_t)(2 * piv[k])]; b[2 * k + 1] = b[2 * piv[k] + 1];
+                b[(size_t)(2 * piv[k])] = t0; b[2 * piv[k] + 1] = t1;
             }
         for (i = 1; i < n; i++) {
             const double *ri = a + 2 * (size_t)i * (size_t)n;
-            double sr = b[2 * i], si = b[2 * i + 1];
+            double sr = b[(size_t)(2 * i)], si = b[2 * i + 1];
             for (k = 0; k < i; k++) {
-                sr -= ri[2 * k] * b[2 * k] - ri[2 * k + 1] * b[2 * k + 1];
-                si -= ri[2 * k] * b[2 * k + 1] + ri[2 * k + 1] * b[2 * k];
+                sr -= ri[(size_t)(2 * k)] * b[(size_t)(2 * k)] - ri[2 * k + 1] * b[2 * k + 1];
+                si -= ri[(size_t)(2 * k)] * b[2 * k + 1] + ri[2 * k + 1] * b[(size_t)(2 * k)];
             }
-            b[2 * i] = sr; b[2 * i + 1] = si;
+            b[(size_t)(2 * i)] = sr; b[2 * i + 1] = si;
         }
         for (i = n - 1; i >= 0; i--) {
             const double *ri = a + 2 * (size_t)i * (size_t)n;
-            double sr = b[2 * i], si = b[2 * i + 1], ur = ri[2 * i], ui = ri[2 * i + 1], q = ur * ur + ui * ui;
+            double sr = b[(size_t)(2 * i)], si = b[2 * i + 1], ur = ri[(size_t)(2 * i)], ui = ri[2 * i + 1], q = ur * ur + ui * ui;
             for (k = i + 1; k < n; k++) {
-                sr -= ri[2 * k] * b[2 * k] - ri[2 * k + 1] * b[2 * k + 1];
-                si -= ri[2 * k] * b[2 * k + 1] + ri[2 * k + 1] * b[2 * k];
+                sr -= ri[(size_t)(2 * k)] * b[(size_t)(2 * k)] - ri[2 * k + 1] * b[2 * k + 1];
+                si -= ri[(size_t)(2 * k)] * b[2 * k + 1] + ri[2 * k + 1] * b[(size_t)(2 * k)];
             }
-            b[2 * i] = (sr * ur + si * ui) / q;
+            b[(size_t)(2 * i)] = (sr * ur + si * ui) / q;
             b[2 * i + 1] = (si * ur - sr * ui) / q;
         }
         return;
     }
     /* U^H z = b, then L^H w = z, then undo the row swaps in reverse */
     for (i = 0; i < n; i++) {
-        double sr = b[2 * i], si = b[2 * i + 1], ur = a[2 * ((size_t)i * (size_t)n + (size_t)i)], ui = -a[2 * ((size_t)i * (size_t)n + (size_t)i) + 1];
+        double sr = b[(size_t)(2 * i)], si = b[2 * i + 1], ur = a[2 * ((size_t)i * (size_t)n + (size_t)i)], ui = -a[2 * ((size_t)i * (size_t)n + (size_t)i) + 1];
         double q = ur * ur + ui * ui;
-        b[2 * i] = (sr * ur + si * ui) / q;
+        b[(size_t)(2 * i)] = (sr * ur + si * ui) / q;
         b[2 * i + 1] = (si * ur - sr * ui) / q;
-        sr = b[2 * i]; si = b[2 * i + 1];
+        sr = b[(size_t)(2 * i)]; si = b[2 * i + 1];
         for (k = i + 1; k < n; k++) {          /* b_k -= conj(U_ik) z_i */
             double cr = a[2 * ((size_t)i * (size_t)n + (size_t)k)], ci = -a[2 * ((size_t)i * (size_t)n + (size_t)k) + 1];
-            b[2 * k] -= cr * sr - ci * si;
+            b[(size_t)(2 * k)] -= cr * sr - ci * si;
             b[2 * k + 1] -= cr * si + ci * sr;
         }
     }
     for (i = n - 1; i >= 0; i--) {
-        double sr = b[2 * i], si = b[2 * i + 1];
+        double sr = b[(size_t)(2 * i)], si = b[2 * i + 1];
         for (k = i + 1; k < n; k++) {          /* w_i -= conj(L_ki) w_k */
             double cr = a[2 * ((size_t)k * (size_t)n + (size_t)i)], ci = -a[2 * ((size_t)k * (size_t)n + (size_t)i) + 1];
-            sr -= cr * b[2 * k] - ci * b[2 * k + 1];
-            si -= cr * b[2 * k + 1] + ci * b[2 * k];
+            sr -= cr * b[(size_t)(2 * k)] - ci * b[2 * k + 1];
+            si -= cr * b[2 * k + 1] + ci * b[(size_t)(2 * k)];
         }
-        b[2 * i] = sr; b[2 * i + 1] = si;
+        b[(size_t)(2 * i)] = sr; b[2 * i + 1] = si;
     }
     for (k = n - 1; k >= 0; k--)
         if (piv[k] != k) {
-            double t0 = b[2 * k], t1 = b[2 * k + 1];
-            b[2 * k] = b[2 * piv[k]]; b[2 * k + 1] = b[2 * piv[k] + 1];
-            b[2 * piv[k]] = t0; b[2 * piv[k] + 1] = t1;
+            double t0 = b[(size_t)(2 * k)], t1 = b[2 * k + 1];
+            b[(size_t)(2 * k)] = b[(size_t)(2 * piv[k])]; b[2 * k + 1] = b[2 * piv[k] + 1];
+            b[(size_t)(2 * piv[k])] = t0; b[2 * piv[k] + 1] = t1;
         }
 }
 
@@ -3922,10 +3922,10 @@ static void aeroel__cmatvec(int n, const double *M, const double *x, double *y)
         const double *r = M + 2 * (size_t)i * (size_t)n;
         double sr = 0.0, si = 0.0;
         for (j = 0; j < n; j++) {
-            sr += r[2 * j] * x[2 * j] - r[2 * j + 1] * x[2 * j + 1];
-            si += r[2 * j] * x[2 * j + 1] + r[2 * j + 1] * x[2 * j];
+            sr += r[(size_t)(2 * j)] * x[(size_t)(2 * j)] - r[2 * j + 1] * x[2 * j + 1];
+            si += r[(size_t)(2 * j)] * x[2 * j + 1] + r[2 * j + 1] * x[(size_t)(2 * j)];
         }
-        y[2 * i] = sr; y[2 * i + 1] = si;
+        y[(size_t)(2 * i)] = sr; y[2 * i + 1] = si;
     }
 }
 
@@ -3935,8 +3935,8 @@ static void aeroel__cdot(int n, const double *u, const double *v, double *re, do
     double sr = 0.0, si = 0.0;
     int i;
     for (i = 0; i < n; i++) {
-        sr += u[2 * i] * v[2 * i] + u[2 * i + 1] * v[2 * i + 1];
-        si += u[2 * i] * v[2 * i + 1] - u[2 * i + 1] * v[2 * i];
+        sr += u[(size_t)(2 * i)] * v[(size_t)(2 * i)] + u[2 * i + 1] * v[2 * i + 1];
+        si += u[(size_t)(2 * i)] * v[2 * i + 1] - u[2 * i + 1] * v[(size_t)(2 * i)];
     }
     *re = sr; *im = si;
 }
@@ -3947,8 +3947,8 @@ static void aeroel__cscale(int n, double *x, double sr, double si)
     double q = sr * sr + si * si;
     int i;
     for (i = 0; i < n; i++) {
-        double a = x[2 * i], b = x[2 * i + 1];
-        x[2 * i] = (a * sr + b * si) / q;
+        double a = x[(size_t)(2 * i)], b = x[2 * i + 1];
+        x[(size_t)(2 * i)] = (a * sr + b * si) / q;
         x[2 * i + 1] = (b * sr - a * si) / q;
     }
 }
@@ -3959,9 +3959,9 @@ static void aeroel__cnormalise(int n, double *x)
     double best = -1.0, br = 1.0, bi = 0.0, nrm = 0.0, a;
     int i;
     for (i = 0; i < n; i++) {
-        double m = x[2 * i] * x[2 * i] + x[2 * i + 1] * x[2 * i + 1];
+        double m = x[(size_t)(2 * i)] * x[(size_t)(2 * i)] + x[2 * i + 1] * x[2 * i + 1];
         nrm += m;
-        if (m > best) { best = m; br = x[2 * i]; bi = x[2 * i + 1]; }
+        if (m > best) { best = m; br = x[(size_t)(2 * i)]; bi = x[2 * i + 1]; }
     }
     if (!(nrm > 0.0)) return;
     a = sqrt(best);
@@ -3971,11 +3971,11 @@ static void aeroel__cnormalise(int n, double *x)
 /* the scale theta(lambda) of the backward error */
 static double aeroel__rat_theta(const aeroel_rational *rt, const aeroel__ratp *p, double lr, double li)
 {
-    double L = hypot(lr, li), th = p->nrm[2 * rt->maxpole] + L * p->nrm[2 * rt->maxpole + 1] +
+    double L = hypot(lr, li), th = p->nrm[(size_t)(2 * rt->maxpole)] + L * p->nrm[2 * rt->maxpole + 1] +
                                    L * L * sqrt((double)rt->ndof);
     int g;
     for (g = 0; g < rt->npole; g++) {
-        double dr = rt->pole[2 * g], di = rt->pole[2 * g + 1], h = p->nrm[2 * g] + L * p->nrm[2 * g + 1];
+        double dr = rt->pole[(size_t)(2 * g)], di = rt->pole[2 * g + 1], h = p->nrm[(size_t)(2 * g)] + L * p->nrm[2 * g + 1];
         th += h / hypot(lr - dr, li - di);
         if (di != 0.0) th += h / hypot(lr - dr, li + di);
     }
@@ -4014,7 +4014,7 @@ static int aeroel__rat_newton(aeroel_rational *rt, double lambda[2], double rtol
         aeroel__clu(n, p.LU, rt->piv);
         if (info) info->factorizations++;
         if (auto_start) {              /* x = T^-1 e, e = (1, ..., 1) */
-            for (i = 0; i < n; i++) { x[2 * i] = 1.0; x[2 * i + 1] = 0.0; }
+            for (i = 0; i < n; i++) { x[(size_t)(2 * i)] = 1.0; x[2 * i + 1] = 0.0; }
             aeroel__clu_solve(n, p.LU, rt->piv, x, 0);
             auto_start = 0;
         }
@@ -4033,7 +4033,7 @@ static int aeroel__rat_newton(aeroel_rational *rt, double lambda[2], double rtol
             double bd = INFINITY, br = 0.0, bi = 0.0, qd;
             int g;
             for (g = 0; g < rt->npole; g++) {
-                double dr = rt->pole[2 * g], di = rt->pole[2 * g + 1];
+                double dr = rt->pole[(size_t)(2 * g)], di = rt->pole[2 * g + 1];
                 double d1 = hypot(lr - dr, li - di), d2 = hypot(lr - dr, li + di);
                 if (d1 < bd) { bd = d1; br = lr - dr; bi = li - di; }
                 if (d2 < bd) { bd = d2; br = lr - dr; bi = li + di; }
@@ -4042,8 +4042,8 @@ static int aeroel__rat_newton(aeroel_rational *rt, double lambda[2], double rtol
             if (qd > 0.0) {
                 double rr = br / qd, ri = -bi / qd;
                 for (i = 0; i < n; i++) {
-                    p.v1[2 * i] += rr * x[2 * i] - ri * x[2 * i + 1];
-                    p.v1[2 * i + 1] += rr * x[2 * i + 1] + ri * x[2 * i];
+                    p.v1[(size_t)(2 * i)] += rr * x[(size_t)(2 * i)] - ri * x[2 * i + 1];
+                    p.v1[2 * i + 1] += rr * x[2 * i + 1] + ri * x[(size_t)(2 * i)];
                 }
             }
         }
@@ -4404,7 +4404,7 @@ static void aeroel__gemm_tile(int kb, const double *ap, const double *bp, double
     double r0[4] = { 0, 0, 0, 0 }, r1[4] = { 0, 0, 0, 0 }, r2[4] = { 0, 0, 0, 0 }, r3[4] = { 0, 0, 0, 0 };
     int p, q, i;
     for (p = 0; p < kb; p++) {
-        const double *b = bp + 4 * p, *a = ap + 4 * p;
+        const double *b = bp + (size_t)(4 * p), *a = ap + (size_t)(4 * p);
         double a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3];
         double b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3];
         r0[0] += a0 * b0; r0[1] += a0 * b1; r0[2] += a0 * b2; r0[3] += a0 * b3;
@@ -4432,7 +4432,7 @@ static void aeroel__gemm_tile(int kb, const double *ap, const double *bp, double
 static void aeroel__gemm(int m, int n, int k, double alpha, const double *a, int ars, int acs,
                          const double *b, int brs, int bcs, double *c, int ldc, double *pack)
 {
-    double *bp = pack, *ap = pack + AEROEL__GK * AEROEL__GN;
+    double *bp = pack, *ap = pack + (size_t)AEROEL__GK * AEROEL__GN;
     int pk, jn, im, i, j, p, q;
     for (pk = 0; pk < k; pk += AEROEL__GK) {
         int kb = k - pk < AEROEL__GK ? k - pk : AEROEL__GK;
@@ -4440,7 +4440,7 @@ static void aeroel__gemm(int m, int n, int k, double alpha, const double *a, int
             int nb = n - jn < AEROEL__GN ? n - jn : AEROEL__GN;
             for (j = 0; j < nb; j += 4)
                 for (p = 0; p < kb; p++) {
-                    double *d = bp + (size_t)j * (size_t)kb + 4 * p;
+                    double *d = bp + (size_t)j * (size_t)kb + (size_t)(4 * p);
                     const double *src = b + (size_t)(pk + p) * (size_t)brs + (size_t)(jn + j) * (size_t)bcs;
                     for (q = 0; q < 4; q++) d[q] = j + q < nb ? src[(size_t)q * (size_t)bcs] : 0.0;
                 }
@@ -4448,7 +4448,7 @@ static void aeroel__gemm(int m, int n, int k, double alpha, const double *a, int
                 int mb = m - im < AEROEL__GM ? m - im : AEROEL__GM;
                 for (i = 0; i < mb; i += 4)
                     for (p = 0; p < kb; p++) {
-                        double *d = ap + (size_t)i * (size_t)kb + 4 * p;
+                        double *d = ap + (size_t)i * (size_t)kb + (size_t)(4 * p);
                         const double *src = a + (size_t)(im + i) * (size_t)ars + (size_t)(pk + p) * (size_t)acs;
                         for (q = 0; q < 4; q++) d[q] = i + q < mb ? src[(size_t)q * (size_t)ars] : 0.0;
                     }
@@ -4681,7 +4681,7 @@ static void aeroel__hessenberg_unblocked(int n, double *a, int lda, int lo, int 
 #define AEROEL__HESS_NX 96
 static size_t aeroel__hess_ws(int n)
 {
-    return 2 * (size_t)n + 3 * (size_t)AEROEL__HESS_NB * (size_t)n + AEROEL__HESS_NB * AEROEL__HESS_NB +
+    return 2 * (size_t)n + 3 * (size_t)AEROEL__HESS_NB * (size_t)n + (size_t)AEROEL__HESS_NB * AEROEL__HESS_NB +
            (size_t)n + AEROEL__GEMM_WS;
 }
 
@@ -4690,7 +4690,7 @@ static void aeroel__hessenberg(int n, double *a, int lda, int lo, int hi,
 {
     const int nb = AEROEL__HESS_NB;
     double *Y = work + 2 * (size_t)n, *Vt = Y + (size_t)nb * (size_t)n, *W = Vt + (size_t)nb * (size_t)n;
-    double *T = W + (size_t)nb * (size_t)n, *bc = T + nb * nb, *pack = bc + n;
+    double *T = W + (size_t)nb * (size_t)n, *bc = T + (size_t)(nb * nb), *pack = bc + n;
     int k = lo, r0 = full ? 0 : lo, c1 = full ? n : hi + 1, i, j, l, r;
 #define AEROEL__A(i, j) a[(size_t)(i) * (size_t)lda + (size_t)(j)]
     for (; hi - k - 1 > AEROEL__HESS_NX; k += nb) {
@@ -4816,7 +4816,7 @@ static void aeroel__form_q(int n, double *a, int lda, int lo, int hi,
          * lowest reflectors) last */
         const int nb = AEROEL__HESS_NB;
         double *Vt = work + 2 * (size_t)n, *W = Vt + (size_t)nb * (size_t)n, *T = W + (size_t)nb * (size_t)n;
-        double *pack = T + nb * nb + n;
+        double *pack = T + (size_t)(nb * nb) + n;
         for (kb = lo + ((nr - 1) / nb) * nb; kb >= lo; kb -= nb) {
             int ib = hi - 1 - kb < nb ? hi - 1 - kb : nb, m = hi - kb, l, r;
             double *qs = q + (size_t)(kb + 1) * (size_t)ldq + kb + 1;
@@ -5954,7 +5954,6 @@ static int aeroel__stability(aeroel_aeroelastic *ae, double density, double spee
         aeroel__set_code(res->code, "-");
         res->nsolves = nsol;
         res->nrational = nrat;
-        s_ = AEROEL_OK;
     }
     if (k > 0) {
         i = aeroel__nearest(ns, lr, li, ur, ui);
@@ -6424,13 +6423,13 @@ static double aeroel__cmac(int n, const double *M, const double *a, const double
     for (i = 0; i < n; i++) {
         double mar = 0.0, mai = 0.0;
         for (j = 0; j < n; j++) {
-            mar += M[(size_t)i * (size_t)n + (size_t)j] * a[2 * j];
+            mar += M[(size_t)i * (size_t)n + (size_t)j] * a[(size_t)(2 * j)];
             mai += M[(size_t)i * (size_t)n + (size_t)j] * a[2 * j + 1];
         }
-        aa += a[2 * i] * mar + a[2 * i + 1] * mai;
-        bb += b[2 * i] * Mb[2 * i] + b[2 * i + 1] * Mb[2 * i + 1];
-        re += a[2 * i] * Mb[2 * i] + a[2 * i + 1] * Mb[2 * i + 1];
-        im += a[2 * i] * Mb[2 * i + 1] - a[2 * i + 1] * Mb[2 * i];
+        aa += a[(size_t)(2 * i)] * mar + a[2 * i + 1] * mai;
+        bb += b[(size_t)(2 * i)] * Mb[(size_t)(2 * i)] + b[2 * i + 1] * Mb[2 * i + 1];
+        re += a[(size_t)(2 * i)] * Mb[(size_t)(2 * i)] + a[2 * i + 1] * Mb[2 * i + 1];
+        im += a[(size_t)(2 * i)] * Mb[2 * i + 1] - a[2 * i + 1] * Mb[(size_t)(2 * i)];
     }
     return aa > 0.0 && bb > 0.0 ? (re * re + im * im) / (aa * bb) : 0.0;
 }
@@ -6440,8 +6439,8 @@ static void aeroel__rmatvec2(int n, const double *M, const double *x, double *y)
     int i, j;
     for (i = 0; i < n; i++) {
         double sr = 0.0, si = 0.0;
-        for (j = 0; j < n; j++) { sr += M[(size_t)i * (size_t)n + (size_t)j] * x[2 * j]; si += M[(size_t)i * (size_t)n + (size_t)j] * x[2 * j + 1]; }
-        y[2 * i] = sr; y[2 * i + 1] = si;
+        for (j = 0; j < n; j++) { sr += M[(size_t)i * (size_t)n + (size_t)j] * x[(size_t)(2 * j)]; si += M[(size_t)i * (size_t)n + (size_t)j] * x[2 * j + 1]; }
+        y[(size_t)(2 * i)] = sr; y[2 * i + 1] = si;
     }
 }
 
@@ -6499,9 +6498,9 @@ static int aeroel__ctrack_step(aeroel__ctrack *c, double mb, int depth, int accu
     c->f.mach = mb;
     if ((s_ = aeroel_rational_form(c->rt, c->ae, &c->f)) != AEROEL_OK) return s_;
     for (k = 0; k < nm && ok; k++) {
-        double *l = c->nl + 2 * k;
+        double *l = c->nl + (size_t)(2 * k);
         aeroel_rational_info inf;
-        l[0] = a0 * c->lam[2 * k] + a1 * c->lamp[2 * k] + a2 * c->lamp2[2 * k];
+        l[0] = a0 * c->lam[(size_t)(2 * k)] + a1 * c->lamp[(size_t)(2 * k)] + a2 * c->lamp2[(size_t)(2 * k)];
         l[1] = a0 * c->lam[2 * k + 1] + a1 * c->lamp[2 * k + 1] + a2 * c->lamp2[2 * k + 1];
         memcpy(c->nx + (size_t)2 * (size_t)nd * (size_t)k, c->x + (size_t)2 * (size_t)nd * (size_t)k, sizeof(double) * 2 * (size_t)nd);
         s_ = aeroel__rat_newton(c->rt, l, accurate ? AEROEL__TRACK_RTOL : 1e-3, c->nx + (size_t)2 * (size_t)nd * (size_t)k, NULL,
@@ -6512,18 +6511,18 @@ static int aeroel__ctrack_step(aeroel__ctrack *c, double mb, int depth, int accu
         else aeroel__rmatvec2(nd, c->ae->st->M, c->nx + (size_t)2 * (size_t)nd * (size_t)k, c->Mx + (size_t)2 * (size_t)nd * (size_t)k);
     }
     for (k = 0; k < nm && ok; k++) {      /* a root below the real axis: its conjugate */
-        double *l = c->nl + 2 * k, *x = c->nx + (size_t)2 * (size_t)nd * (size_t)k;
+        double *l = c->nl + (size_t)(2 * k), *x = c->nx + (size_t)2 * (size_t)nd * (size_t)k;
         if (l[1] < 0.0) {
             l[1] = -l[1];
             for (j = 0; j < nd; j++) { x[2 * j + 1] = -x[2 * j + 1]; c->Mx[(size_t)2 * (size_t)nd * (size_t)k + (size_t)(2 * j) + 1] *= -1.0; }
         }
         for (j = 0; j < k && ok; j++)     /* two branches on one root */
-            if (hypot(l[0] - c->nl[2 * j], l[1] - c->nl[2 * j + 1]) <= 1e-6 * hypot(l[0], l[1])) ok = 0;
+            if (hypot(l[0] - c->nl[(size_t)(2 * j)], l[1] - c->nl[2 * j + 1]) <= 1e-6 * hypot(l[0], l[1])) ok = 0;
     }
     for (k = 0; k < nm && ok; k++) {      /* the scores of aeroel__vg_step */
-        double lr = c->lam[2 * k], li = c->lam[2 * k + 1], scale = hypot(lr, li) + c->md.omega[k];
+        double lr = c->lam[(size_t)(2 * k)], li = c->lam[2 * k + 1], scale = hypot(lr, li) + c->md.omega[k];
         for (j = 0; j < nm; j++) {
-            double *l = c->nl + 2 * j;
+            double *l = c->nl + (size_t)(2 * j);
             double q = aeroel__cmac(nd, c->ae->st->M, c->x + (size_t)2 * (size_t)nd * (size_t)k, c->nx + (size_t)2 * (size_t)nd * (size_t)j,
                                     c->Mx + (size_t)2 * (size_t)nd * (size_t)j);
             c->sc[k * nm + j] = q - 0.25 * hypot(l[0] - lr, l[1] - li) / scale;
@@ -6531,8 +6530,8 @@ static int aeroel__ctrack_step(aeroel__ctrack *c, double mb, int depth, int accu
         }
     }
     for (k = 0; k < nm && ok; k++) {      /* no farther from the prediction than the step */
-        double *l = c->nl + 2 * k, lr = c->lam[2 * k], li = c->lam[2 * k + 1];
-        double pr = a0 * lr + a1 * c->lamp[2 * k] + a2 * c->lamp2[2 * k];
+        double *l = c->nl + (size_t)(2 * k), lr = c->lam[(size_t)(2 * k)], li = c->lam[2 * k + 1];
+        double pr = a0 * lr + a1 * c->lamp[(size_t)(2 * k)] + a2 * c->lamp2[(size_t)(2 * k)];
         double pi = a0 * li + a1 * c->lamp[2 * k + 1] + a2 * c->lamp2[2 * k + 1];
         double step = hypot(pr - lr, pi - li), fl = 0.05 * (hypot(lr, li) + c->md.omega[k]);
         if (!(hypot(l[0] - pr, l[1] - pi) <= (step > fl ? step : fl))) ok = 0;
@@ -6582,17 +6581,17 @@ static int aeroel__coal_rational(aeroel_aeroelastic *ae, aeroel_rational *rt, ae
     mem = (double *)AEROEL_MALLOC(sizeof(double) * (8 * (size_t)nm + 8 * (size_t)nd * (size_t)nm));
     if (!mem) { aeroel_modes_free(&c.md); return AEROEL_ERR_NOMEM; }
     c.ae = ae; c.rt = rt; c.f = f; c.nm = nm; c.nd = nd; c.nfac = 0;
-    c.lam = mem; c.lamp = c.lam + 2 * nm; c.lamp2 = c.lamp + 2 * nm; c.nl = c.lamp2 + 2 * nm;
-    c.x = c.nl + 2 * nm; c.nx = c.x + (size_t)2 * (size_t)nd * (size_t)nm; c.Mx = c.nx + (size_t)2 * (size_t)nd * (size_t)nm;
+    c.lam = mem; c.lamp = c.lam + (size_t)(2 * nm); c.lamp2 = c.lamp + (size_t)(2 * nm); c.nl = c.lamp2 + (size_t)(2 * nm);
+    c.x = c.nl + (size_t)(2 * nm); c.nx = c.x + (size_t)2 * (size_t)nd * (size_t)nm; c.Mx = c.nx + (size_t)2 * (size_t)nd * (size_t)nm;
     /* the start near zero airspeed */
     mcur = m0 > AEROEL__VG_START ? AEROEL__VG_START : m0;
     c.f.mach = mcur;
     if ((s_ = aeroel_rational_form(rt, ae, &c.f)) != AEROEL_OK) goto done;
     for (k = 0; k < nm && s_ == AEROEL_OK; k++) {
-        double *l = c.lam + 2 * k, *x = c.x + (size_t)2 * (size_t)nd * (size_t)k, wk0 = c.md.omega[k];
+        double *l = c.lam + (size_t)(2 * k), *x = c.x + (size_t)2 * (size_t)nd * (size_t)k, wk0 = c.md.omega[k];
         aeroel_rational_info inf;
         l[0] = 0.0; l[1] = wk0;
-        for (i = 0; i < nd; i++) { x[2 * i] = c.md.shapes[(size_t)i * (size_t)nd + (size_t)k]; x[2 * i + 1] = 0.0; }
+        for (i = 0; i < nd; i++) { x[(size_t)(2 * i)] = c.md.shapes[(size_t)i * (size_t)nd + (size_t)k]; x[2 * i + 1] = 0.0; }
         memcpy(c.nx, x, sizeof(double) * 2 * (size_t)nd);
         s_ = aeroel__rat_newton(rt, l, AEROEL__TRACK_RTOL, x, NULL, &inf, 0);
         c.nfac += inf.factorizations;
@@ -6603,7 +6602,7 @@ static int aeroel__coal_rational(aeroel_aeroelastic *ae, aeroel_rational *rt, ae
             aeroel__cmac(nd, ae->st->M, c.nx, x, c.Mx) < 0.5)
             s_ = 1;
         for (i = 0; i < k && s_ == AEROEL_OK; i++)
-            if (hypot(l[0] - c.lam[2 * i], l[1] - c.lam[2 * i + 1]) <= 1e-6 * hypot(l[0], l[1])) s_ = 1;
+            if (hypot(l[0] - c.lam[(size_t)(2 * i)], l[1] - c.lam[2 * i + 1]) <= 1e-6 * hypot(l[0], l[1])) s_ = 1;
     }
     if (s_ != AEROEL_OK) goto done;
     memcpy(c.lamp, c.lam, sizeof(double) * 2 * (size_t)nm);
@@ -6620,7 +6619,7 @@ static int aeroel__coal_rational(aeroel_aeroelastic *ae, aeroel_rational *rt, ae
         if (s_ != AEROEL_OK) break;
         for (k = 0; k < nm; k++) {
             if (u == 0) st_om[k] = c.lam[2 * k + 1];
-            en_sg[k] = c.lam[2 * k]; en_om[k] = c.lam[2 * k + 1];
+            en_sg[k] = c.lam[(size_t)(2 * k)]; en_om[k] = c.lam[2 * k + 1];
         }
         mcur = mu;
     }
@@ -6735,13 +6734,13 @@ static int aeroel__boundary_rational(aeroel_aeroelastic *ae, aeroel_flow f, cons
     w = (double *)AEROEL_MALLOC(sizeof(double) * (22 * (size_t)nd + 2 * (size_t)ns));
     if (!w) { aeroel_rational_free(&rt); return AEROEL_ERR_NOMEM; }
     memset(w, 0, sizeof(double) * 22 * (size_t)nd);
-    xt = w; Mx = xt + 2 * nd; x0 = w + 20 * (size_t)nd;
+    xt = w; Mx = xt + (size_t)(2 * nd); x0 = w + 20 * (size_t)nd;
     wtol = sr->tol < 1e-8 ? sr->tol : 1e-8;
     for (j = 0; j < nc; j++) {
         aeroel__cross *c = cr + j;
         int ic = cand[j];
         c->xl = w + (4 + 4 * (size_t)j) * (size_t)nd;
-        c->xu = c->xl + 2 * nd;
+        c->xu = c->xl + (size_t)(2 * nd);
         c->ml = ml; c->mu = mu;
         c->cplx = wi[ic] != 0.0;
         c->lu[0] = wr[ic]; c->lu[1] = wi[ic];
@@ -6804,7 +6803,6 @@ static int aeroel__boundary_rational(aeroel_aeroelastic *ae, aeroel_flow f, cons
         }
         if (!cb || c->mach < cb->mach) cb = c;
     }
-    s_ = 1;
     if (ml < mu) {
         /* the whole spectrum at the stable end: nothing else unstable there */
         aeroel__ratp rp;
@@ -6830,21 +6828,20 @@ static int aeroel__boundary_rational(aeroel_aeroelastic *ae, aeroel_flow f, cons
     xu = cb->xu;
     cplx = cb->cplx;
     res->mach = cb->mach;
-    s_ = AEROEL_OK;
     res->path |= 1;
     res->speed = res->mach * f.speed_of_sound;
     res->frequency = fabs(lu[1]);
     res->at_start = !(ml < mu);
     res->eig_re = lu[0];
     res->eig_im = fabs(lu[1]);
-    for (i = 0; i < nd; i++) { V[2 * i] = xu[2 * i]; V[2 * i + 1] = xu[2 * i + 1]; }
+    for (i = 0; i < nd; i++) { V[(size_t)(2 * i)] = xu[(size_t)(2 * i)]; V[2 * i + 1] = xu[2 * i + 1]; }
     aeroel__vec_shares(ae->st, V, 2, 0, cplx, res->share);
     if ((s_ = aeroel__branch(ae->st, V, 2, 0, cplx, res)) != AEROEL_OK) goto done;
     if (!cplx) {
         double q[3 * AEROEL_MAX_FUNCS], fld[7], et = 0.0, eb = 0.0;
         double tl = tan(ae->wing.sweep_deg * AEROEL__PI / 180.0);
         res->type = AEROEL_DIVERGENCE;
-        for (i = 0; i < nd; i++) q[i] = xu[2 * i];
+        for (i = 0; i < nd; i++) q[i] = xu[(size_t)(2 * i)];
         for (i = 0; i <= 32; i++) {
             aeroel_structure_fields(ae->st, q, ae->st->length * i / 32.0, fld);
             et += fld[3] * fld[3];

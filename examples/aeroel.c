@@ -10,7 +10,7 @@
  * Build: cc -std=c99 -O2 -Wall -Wextra -pedantic -I. examples/aeroel.c -o build/aeroel -lm
  */
 #if defined(__unix__) || defined(__APPLE__)
-#define _POSIX_C_SOURCE 200112L     /* isatty, fileno: progress on a terminal */
+#define _POSIX_C_SOURCE 200112L /* NOLINT(bugprone-reserved-identifier): POSIX's feature macro */
 #include <unistd.h>
 #define CLI_HAVE_ISATTY 1
 #endif
@@ -356,7 +356,7 @@ static int analysis_error(const cli_wing *w, const char *what, int s, const aero
 static int write_mode_shapes(const char *path, const cli_model *m, const aeroel_modes *md, int n)
 {
     FILE *f = fopen(path, "w");
-    double *q, y[7];
+    double *q, y[7] = {0.0};
     int k, i, j, nd = md->ndof;
     if (!f) {
         fprintf(stderr, "%s: --shapes: cannot write '%s': %s\n", prog, cli_show(path), strerror(errno));
