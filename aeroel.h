@@ -4965,6 +4965,52 @@ static void aeroel__std2x2(double *pa, double *pb, double *pc, double *pd,
 /* -------------------------------------------------------------------------- */
 /*  Francis double-shift QR                                                    */
 /* -------------------------------------------------------------------------- */
+/* The QR sweep's left updates of three (two) consecutive rows r0, r1, r2
+ * over columns j0..j1 by the reflector I - t [1 v2 v3]^T [1 v2 v3], with
+ * t (t1, t2, t3) = t1 (1, v2, v3); used on H and on the rows of Z^T. Two
+ * columns per step, loads before stores (see the kernels above). */
+static void aeroel__refl3_rows(double *r0, double *r1, double *r2, int j0, int j1, double v2,
+                               double v3, double t1, double t2, double t3)
+{
+    int j;
+    for (j = j0; j < j1; j += 2) {
+        double a0 = r0[j], a1 = r0[j + 1], b0 = r1[j], b1 = r1[j + 1];
+        double c0 = r2[j], c1 = r2[j + 1];
+        double s0 = a0 + v2 * b0 + v3 * c0, s1 = a1 + v2 * b1 + v3 * c1;
+        r0[j] = a0 - s0 * t1; r0[j + 1] = a1 - s1 * t1;
+        r1[j] = b0 - s0 * t2; r1[j + 1] = b1 - s1 * t2;
+        r2[j] = c0 - s0 * t3; r2[j + 1] = c1 - s1 * t3;
+    }
+    if (j == j1) {
+        double sum = r0[j] + v2 * r1[j] + v3 * r2[j];
+        r0[j] -= sum * t1;
+        r1[j] -= sum * t2;
+        r2[j] -= sum * t3;
+    }
+}
+
+static void aeroel__refl2_rows(double *r0, double *r1, int j0, int j1, double v2, double t1,
+                               double t2)
+{
+    int j;
+    for (j = j0; j <= j1; j++) {
+        double sum = r0[j] + v2 * r1[j];
+        r0[j] -= sum * t1;
+        r1[j] -= sum * t2;
+    }
+}
+
+/* rows r0, r1 over columns j0..j1 by the rotation [cs sn; -sn cs] */
+static void aeroel__rot_rows(double *r0, double *r1, int j0, int j1, double cs, double sn)
+{
+    int j;
+    for (j = j0; j <= j1; j++) {
+        double x = r0[j], y = r1[j];
+        r0[j] = cs * x + sn * y;
+        r1[j] = cs * y - sn * x;
+    }
+}
+
 /* Real Schur form of the upper Hessenberg h (zero below the subdiagonal) in
  * the block lo..hi. wantt != 0: the whole h is updated (quasi-triangular T
  * on return); otherwise only the active block, and h holds no Schur form.
@@ -5107,22 +5153,8 @@ static int aeroel__hqr(int n, double *h, int ldh, int lo, int hi, int wantt,
                 if (nr == 3) {
                     double *r0 = &AEROEL__H(k, 0), *r1 = r0 + ldh, *r2 = r1 + ldh;
                     v3 = v[2]; t3 = t1 * v3;
-                    /* from the left, rows k..k+2: two columns per step,
-                     * loads before stores (see the kernels above) */
-                    for (j = k; j < i2; j += 2) {
-                        double a0 = r0[j], a1 = r0[j + 1], b0 = r1[j], b1 = r1[j + 1];
-                        double c0 = r2[j], c1 = r2[j + 1];
-                        double s0 = a0 + v2 * b0 + v3 * c0, s1 = a1 + v2 * b1 + v3 * c1;
-                        r0[j] = a0 - s0 * t1; r0[j + 1] = a1 - s1 * t1;
-                        r1[j] = b0 - s0 * t2; r1[j + 1] = b1 - s1 * t2;
-                        r2[j] = c0 - s0 * t3; r2[j + 1] = c1 - s1 * t3;
-                    }
-                    if (j == i2) {
-                        double sum = r0[j] + v2 * r1[j] + v3 * r2[j];
-                        r0[j] -= sum * t1;
-                        r1[j] -= sum * t2;
-                        r2[j] -= sum * t3;
-                    }
+                    /* from the left, rows k..k+2 */
+                    aeroel__refl3_rows(r0, r1, r2, k, i2, v2, v3, t1, t2, t3);
                     /* from the right, columns k..k+2 */
                     for (j = i1; j <= jend; j++) {
                         double *p = &AEROEL__H(j, k);
@@ -5133,28 +5165,11 @@ static int aeroel__hqr(int n, double *h, int ldh, int lo, int hi, int wantt,
                     }
                     if (z) {   /* z holds Z^T: rows k..k+2, as from the left */
                         double *z0 = z + (size_t)k * (size_t)ldz, *z1 = z0 + ldz, *z2 = z1 + ldz;
-                        for (j = lo; j < hi; j += 2) {
-                            double a0 = z0[j], a1 = z0[j + 1], b0 = z1[j], b1 = z1[j + 1];
-                            double c0 = z2[j], c1 = z2[j + 1];
-                            double s0 = a0 + v2 * b0 + v3 * c0, s1 = a1 + v2 * b1 + v3 * c1;
-                            z0[j] = a0 - s0 * t1; z0[j + 1] = a1 - s1 * t1;
-                            z1[j] = b0 - s0 * t2; z1[j + 1] = b1 - s1 * t2;
-                            z2[j] = c0 - s0 * t3; z2[j + 1] = c1 - s1 * t3;
-                        }
-                        if (j == hi) {
-                            double sum = z0[j] + v2 * z1[j] + v3 * z2[j];
-                            z0[j] -= sum * t1;
-                            z1[j] -= sum * t2;
-                            z2[j] -= sum * t3;
-                        }
+                        aeroel__refl3_rows(z0, z1, z2, lo, hi, v2, v3, t1, t2, t3);
                     }
                 } else {
                     double *r0 = &AEROEL__H(k, 0), *r1 = r0 + ldh;
-                    for (j = k; j <= i2; j++) {
-                        double sum = r0[j] + v2 * r1[j];
-                        r0[j] -= sum * t1;
-                        r1[j] -= sum * t2;
-                    }
+                    aeroel__refl2_rows(r0, r1, k, i2, v2, t1, t2);
                     for (j = i1; j <= i; j++) {
                         double *p = &AEROEL__H(j, k);
                         double sum = p[0] + v2 * p[1];
@@ -5163,11 +5178,7 @@ static int aeroel__hqr(int n, double *h, int ldh, int lo, int hi, int wantt,
                     }
                     if (z) {
                         double *z0 = z + (size_t)k * (size_t)ldz, *z1 = z0 + ldz;
-                        for (j = lo; j <= hi; j++) {
-                            double sum = z0[j] + v2 * z1[j];
-                            z0[j] -= sum * t1;
-                            z1[j] -= sum * t2;
-                        }
+                        aeroel__refl2_rows(z0, z1, lo, hi, v2, t1, t2);
                     }
                 }
             }
@@ -5185,11 +5196,7 @@ static int aeroel__hqr(int n, double *h, int ldh, int lo, int hi, int wantt,
                            &wi[i - 1], &wr[i], &wi[i], &cs, &sn);
             if (wantt) {
                 double *r0 = &AEROEL__H(i - 1, 0), *r1 = r0 + ldh;
-                for (j = i + 1; j < n; j++) {
-                    double x = r0[j], y = r1[j];
-                    r0[j] = cs * x + sn * y;
-                    r1[j] = cs * y - sn * x;
-                }
+                aeroel__rot_rows(r0, r1, i + 1, n - 1, cs, sn);
                 for (j = 0; j < i - 1; j++) {
                     double *p = &AEROEL__H(j, i - 1), x = p[0], y = p[1];
                     p[0] = cs * x + sn * y;
@@ -5198,11 +5205,7 @@ static int aeroel__hqr(int n, double *h, int ldh, int lo, int hi, int wantt,
             }
             if (z) {
                 double *z0 = z + (size_t)(i - 1) * (size_t)ldz, *z1 = z0 + ldz;
-                for (j = lo; j <= hi; j++) {
-                    double x = z0[j], y = z1[j];
-                    z0[j] = cs * x + sn * y;
-                    z1[j] = cs * y - sn * x;
-                }
+                aeroel__rot_rows(z0, z1, lo, hi, cs, sn);
             }
         }
         kdefl = 0;
