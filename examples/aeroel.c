@@ -505,6 +505,11 @@ static int cmd_flutter(const opts *o, const cli_wing *w, cli_model *m)
     if (m->wing.model == AEROEL_AERO_NONE) {
         printf("type = none\nmach = inf\nspeed = inf\nfrequency = 0\nfrequency_hz = 0\nmode = -\n"
                "aero = none\nnote = structure only (aero = none): no aerodynamic forces, no flutter analysis\n");
+        if (o->shape || o->svg) {   /* as for a stable result: said, and an error */
+            fprintf(stderr, "%s: %s: structure only (aero = none), no flutter mode written\n", prog,
+                    o->shape ? "--shape" : "--svg");
+            return 1;
+        }
         return 0;
     }
     memset(&sr, 0, sizeof sr);
@@ -697,12 +702,13 @@ static int close_csv(const opts *o, FILE *f)
 
 /* where a sampled real part first turns from <= 0 to > 0: the Mach number by
  * linear interpolation, and the sample index after it; -1 if never */
-static int first_crossing(int n, const double *mach, const double *re, int stride, double *mc)
+static int first_crossing(int n, const double *mach, const double *re, int stride, double floor_,
+                          double *mc)
 {
     int i;
     for (i = 0; i < n; i++) {
         double r = re[(size_t)i * stride];
-        if (!(r > 0.0)) continue;
+        if (!(r > floor_)) continue;
         if (i == 0) { *mc = mach[0]; return 0; }
         {
             double r0 = re[(size_t)(i - 1) * stride];
@@ -729,6 +735,8 @@ typedef struct vg_findings {
     int first;                  /* branch of the first instability, -2
                                    divergence, -1 none */
     double mfirst;
+    double floor_;              /* sigma at or below this is the eigensolver's
+                                   round-off, not growth (1/s) */
 } vg_findings;
 
 static void vg_find(const cli_model *m, int n, int nk, const double *mach, const double *sig,
@@ -744,7 +752,7 @@ static void vg_find(const cli_model *m, int n, int nk, const double *mach, const
         snprintf(v->name[k], sizeof v->name[k], "mode %d", k + 1);
         v->wn[k] = have_md ? md.omega[k] : om[k];
         if (t >= 0 && t <= 2) snprintf(v->name[k], sizeof v->name[k], "%c%d", "BTS"[t], ++count[t] % 1000);
-        i = first_crossing(n, mach, sig + k, nk, &mc);
+        i = first_crossing(n, mach, sig + k, nk, v->floor_, &mc);
         v->at[k] = i;
         v->mc[k] = i < 0 ? INFINITY : mc;
         v->wc[k] = NAN;
@@ -755,7 +763,7 @@ static void vg_find(const cli_model *m, int n, int nk, const double *mach, const
         }
         if (i >= 0 && mc < v->mfirst) { v->mfirst = mc; v->first = k; }
     }
-    v->md = first_crossing(n, mach, ds, 1, &v->md) >= 0 ? v->md : INFINITY;
+    v->md = first_crossing(n, mach, ds, 1, v->floor_, &v->md) >= 0 ? v->md : INFINITY;
     if (v->md < v->mfirst) { v->mfirst = v->md; v->first = -2; }
     if (have_md) aeroel_modes_free(&md);
 }
@@ -777,8 +785,12 @@ static void vg_summary(const opts *o, const cli_wing *w, const cli_model *m, int
                 double sg = sig[(size_t)j * nk + k], wv = om[(size_t)j * nk + k], mag = hypot(sg, wv);
                 if (mag > 0.0 && -sg / mag < zmin) { zmin = -sg / mag; mz = mach[j]; }
             }
-            printf("  %-3s (mode %d, %.4g rad/s): stable, least damping zeta %.3g at M %g\n", v->name[k],
-                   k + 1, v->wn[k], zmin, mz);
+            if (zmin < 0.0 || m->wing.model == AEROEL_AERO_NONE)   /* sigma > 0 only below the floor */
+                printf("  %-3s (mode %d, %.4g rad/s): undamped (sigma within round-off, zeta %.1g)\n",
+                       v->name[k], k + 1, v->wn[k], zmin);
+            else
+                printf("  %-3s (mode %d, %.4g rad/s): stable, least damping zeta %.3g at M %g\n", v->name[k],
+                       k + 1, v->wn[k], zmin, mz);
         } else if (v->at[k] == 0) {
             printf("  %-3s (mode %d): unstable at the first point, M %g: check the input\n", v->name[k],
                    k + 1, mach[0]);
@@ -791,6 +803,9 @@ static void vg_summary(const opts *o, const cli_wing *w, const cli_model *m, int
         printf("  divergence root: crosses zero near M %.4g (%.4g m/s)\n", v->md, v->md * m->speed_of_sound);
     else
         printf("  divergence root: no crossing in this range\n");
+    if (m->wing.model == AEROEL_AERO_NONE)
+        printf("  structure only (aero = none): no aerodynamic forces; the branches are the\n"
+               "  natural modes, undamped (sigma at the eigensolver's round-off)\n");
     if (v->first == -1) printf("  first instability: none in this range\n");
     else if (v->first == -2) printf("  first instability: divergence near M %.4g\n", v->mfirst);
     else printf("  first instability: flutter of %s near M %.4g\n", v->name[v->first], v->mfirst);
@@ -874,7 +889,7 @@ static int cmd_vg(const opts *o, const cli_wing *w, cli_model *m)
     aeroel_aeroelastic ae;
     aeroel_flow air;
     double m0 = o->has_from ? o->from : 0.05, m1 = o->has_to ? o->to : 0.9, *mach, *sig, *om, *zeta, *spd;
-    double *ds, *dw;
+    double *ds, *dw, floor_ = 0.0;
     int n = o->has_steps ? o->steps : 18, nk = o->has_modes ? o->modes : 6, i, k, s;
     if ((s = check_mach("--from", m0, m->wing.model)) || (s = check_mach("--to", m1, m->wing.model))) return s;
     if (m1 < m0) return usage("--to must not be below --from%s", "");
@@ -897,6 +912,21 @@ static int cmd_vg(const opts *o, const cli_wing *w, cli_model *m)
     air = cli_air(m->density, m->speed_of_sound);
     s = aeroel_vg(&ae, &air, n, mach, nk, sig, om);
     if (s == AEROEL_OK) s = aeroel_vg_static(&ae, &air, n, mach, ds, dw, NULL);
+    /* the round-off floor of the library's stability test, 1e-13 times the
+       spectral radius of A, taken at the path's ends (it grows with M) */
+    for (i = 0; s == AEROEL_OK && i < 2; i++) {
+        int ns = ae.nstate, j;
+        double *a = (double *)malloc(sizeof(double) * ((size_t)ns * ns + 2 * (size_t)ns));
+        if (!a) { s = AEROEL_ERR_NOMEM; break; }
+        air.mach = i == 0 ? mach[0] : mach[n - 1];
+        s = aeroel_state_matrix(&ae, &air, a, ns);
+        if (s == AEROEL_OK) s = aeroel_eigvals(ns, a, ns, a + (size_t)ns * ns, a + (size_t)ns * ns + ns);
+        for (j = 0; s == AEROEL_OK && j < ns; j++) {
+            double r = 1e-13 * hypot(a[(size_t)ns * ns + j], a[(size_t)ns * ns + ns + j]);
+            if (r > floor_) floor_ = r;
+        }
+        free(a);
+    }
     aeroel_aeroelastic_free(&ae);
     if (s != AEROEL_OK) { free(mach); return analysis_error(w, "the V-g analysis", s, &ae.error); }
     if ((s = open_csv(o, &csv)) != 0) { free(mach); return s; }
@@ -928,6 +958,7 @@ static int cmd_vg(const opts *o, const cli_wing *w, cli_model *m)
         }
         v.wc = v.mc + nk;
         v.wn = v.wc + nk;
+        v.floor_ = floor_;
         vg_find(m, n, nk, mach, sig, om, ds, &v);
         if (!o->csv || strcmp(o->csv, "-") != 0) vg_summary(o, w, m, n, nk, mach, spd, sig, om, &v);
         s = 0;

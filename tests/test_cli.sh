@@ -269,8 +269,21 @@ f="$WINGS/table1_beam.ini"
 if [ -f "$f" ]; then
     "$AEROEL" flutter "$f" >"$T/o" 2>"$T/e"
     check "table1_beam: flutter says structure only" grep -q "^note = structure only" "$T/o"
+    "$AEROEL" flutter "$f" --svg "$T/none.svg" >"$T/o" 2>"$T/e"; rc=$?
+    check "table1_beam: flutter --svg says why nothing is written, exit 1" \
+        sh -c '[ $1 -eq 1 ] && grep -q "structure only (aero = none), no flutter mode written" "$2" && [ ! -f "$3" ]' \
+        _ $rc "$T/e" "$T/none.svg"
     "$AEROEL" modes "$f" >"$T/o" 2>"$T/e"
     check "table1_beam: omega_1 near 60.7 rad/s" awk -F, 'NR == 2 { exit !($2 > 60 && $2 < 61.5) }' "$T/o"
+    # structure only: the roots sit on the axis to round-off (sigma of either
+    # sign, ~1e-14 |lambda|), which once read as "unstable at the first point"
+    # and "first instability: flutter of B1"
+    "$AEROEL" vg "$f" >"$T/o" 2>"$T/e"
+    check "table1_beam: vg says no instability" grep -q "^  first instability: none in this range" "$T/o"
+    check "table1_beam: vg calls the branches undamped" \
+        [ "$(grep -c "undamped (sigma within round-off" "$T/o")" -eq 6 ]
+    check "table1_beam: vg says structure only" grep -q "^  structure only (aero = none)" "$T/o"
+    check "table1_beam: vg flags no branch" sh -c '! grep -q "unstable at the first point\|flutter near" "$1"' _ "$T/o"
 fi
 
 # -------------------------------------------------- 2. malformed files ---
