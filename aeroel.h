@@ -1018,7 +1018,10 @@ AEROEL_DEF int aeroel_critical_mode(aeroel_aeroelastic *ae, const aeroel_flow *f
  * that of two look-alike roots the nearer continues the branch).
  * Hidden points keep every step at most 0.025 before the first requested
  * Mach number and 0.05 after it, so the result does not depend on where the
- * path starts. A branch that finds no eigenvalue within reach (four times
+ * path starts; a step is halved (down to 1/64) where a branch's state vector
+ * correlates with its last one by less than 0.5 or its eigenvalue moves by
+ * more than a quarter of its scale (a fast-changing, heavily damped branch
+ * near a coalescence). A branch that finds no eigenvalue within reach (four times
  * its distance from the origin) ends, and reads NaN from there on. The root
  * that becomes divergence is not a natural mode: aeroel_vg_static. */
 AEROEL_DEF int aeroel_vg(aeroel_aeroelastic *ae, const aeroel_flow *flow,
@@ -7612,7 +7615,8 @@ static int aeroel__argmax_re(int n, const double *wr, const double *wi)
  * have come together by more than half of their separation at m0. */
 #define AEROEL__COAL_PATH 11
 static int aeroel__vg_track(aeroel_aeroelastic *ae, double density, double speed_of_sound, int nmach,
-                            const double *mach, int nmodes, double *sigma, double *omega, double maxstep);
+                            const double *mach, int nmodes, double *sigma, double *omega, double maxstep,
+                            int adapt);
 static int aeroel__coalescence(aeroel_aeroelastic *ae, double density, double sos, double m0,
                                double m1, double gk, double wk, aeroel_instability *res)
 {
@@ -7625,7 +7629,7 @@ static int aeroel__coalescence(aeroel_aeroelastic *ae, double density, double so
     sg = (double *)aeroel__alloc(&ae->alloc, sizeof(double) * 2 * AEROEL__COAL_PATH * (size_t)nm);
     if (!sg) return AEROEL_ERR_NOMEM;
     om = sg + (size_t)AEROEL__COAL_PATH * (size_t)nm;
-    s_ = aeroel__vg_track(ae, density, sos, AEROEL__COAL_PATH, mach, nm, sg, om, 1.0);
+    s_ = aeroel__vg_track(ae, density, sos, AEROEL__COAL_PATH, mach, nm, sg, om, 1.0, 0);
     res->nclassify = AEROEL__COAL_PATH;
     if (s_ == AEROEL_OK) {
         for (i = 0; i < nm; i++) {               /* the unstable branch */
@@ -8028,17 +8032,48 @@ static int aeroel__vg_step(aeroel_aeroelastic *ae, aeroel_flow *f, double mach, 
     return AEROEL_OK;
 }
 
+/* Whether the step just made by aeroel__vg_step continued every branch
+ * plainly (the previous vectors and eigenvalues in tr0, ti0, pr0, pi0):
+ * the state-vector MAC with the previous point at least AEROEL__VG_MAC and
+ * the eigenvalue moved by at most AEROEL__VG_MOVE of the branch's scale.
+ * A heavily damped branch whose frequency rises fast (TN-2121 wing 3's B1,
+ * 116 -> 238 rad/s over M 0.25 - 0.31, where it coalesces with B2 and
+ * flutters at M 0.3218) once took a real root in one step of 0.05 and was
+ * drawn stable to the end, the V-g then naming a flutter at M 0.81 first. */
+#define AEROEL__VG_MAC 0.5
+#define AEROEL__VG_MOVE 0.25
+#define AEROEL__VG_HALVINGS 6
+static int aeroel__vg_plain(const aeroel__vgw *w, int ns, int nmodes, const double *tr0, const double *ti0,
+                            const double *pr0, const double *pi0)
+{
+    int k;
+    for (k = 0; k < nmodes; k++) {
+        double scale = hypot(pr0[k], pi0[k]) + w->md.omega[k];
+        if (!(pr0[k] == pr0[k]) || !(w->pvr[k] == w->pvr[k])) continue;   /* ended */
+        if (hypot(w->pvr[k] - pr0[k], w->pvi[k] - pi0[k]) > AEROEL__VG_MOVE * scale) return 0;
+        if (aeroel__mac(ns, NULL, tr0 + (size_t)k * (size_t)ns, ti0 + (size_t)k * (size_t)ns,
+                        w->tr + (size_t)k * (size_t)ns, w->ti + (size_t)k * (size_t)ns) < AEROEL__VG_MAC)
+            return 0;
+    }
+    return 1;
+}
+
+/* adapt: a step that does not continue every branch plainly
+ * (aeroel__vg_plain) is undone and halved, at most AEROEL__VG_HALVINGS
+ * times; the step grows back twofold after each plain one */
 static int aeroel__vg_track(aeroel_aeroelastic *ae, double density, double speed_of_sound, int nmach,
-                            const double *mach, int nmodes, double *sigma, double *omega, double maxstep)
+                            const double *mach, int nmodes, double *sigma, double *omega, double maxstep,
+                            int adapt)
 {
     aeroel__vgw w;
     aeroel_flow f;
-    double mcur;
-    int ns = ae->nstate, s_ = AEROEL_OK, u, k, sub;
+    double mcur, *sv;
+    int ns = ae->nstate, s_ = AEROEL_OK, u, k;
+    const size_t nsv = 2 * (size_t)ns * (size_t)nmodes + 2 * (size_t)nmodes;
     if ((s_ = aeroel_modes_compute(ae->st, &w.md)) != AEROEL_OK) return s_;
     w.A = (double *)aeroel__alloc(&ae->alloc, sizeof(double) * ((size_t)2 * (size_t)ns * (size_t)ns + 5 * (size_t)ns +
                                                     2 * (size_t)ns * (size_t)nmodes + (size_t)nmodes * (size_t)ns +
-                                                    2 * (size_t)nmodes));
+                                                    2 * (size_t)nmodes + nsv));
     w.cand = (int *)aeroel__alloc(&ae->alloc, sizeof(int) * (2 * (size_t)ns + (size_t)nmodes));
     if (!w.A || !w.cand) {
         if (w.A) aeroel__free(&ae->alloc, w.A);
@@ -8056,21 +8091,36 @@ static int aeroel__vg_track(aeroel_aeroelastic *ae, double density, double speed
     w.zero = w.bi + ns;
     w.tr = w.zero + ns;             /* tracked vectors, nmodes x ns */
     w.ti = w.tr + (size_t)ns * (size_t)nmodes;
-    w.mac = w.ti + (size_t)ns * (size_t)nmodes;
-    w.pvr = w.mac + (size_t)nmodes * (size_t)ns;    /* the branches' last eigenvalues */
+    w.pvr = w.ti + (size_t)ns * (size_t)nmodes;    /* the branches' last eigenvalues */
     w.pvi = w.pvr + nmodes;
+    w.mac = w.pvi + nmodes;
+    sv = w.mac + (size_t)nmodes * (size_t)ns;       /* the last accepted tr, ti, pvr, pvi */
     memset(w.zero, 0, sizeof(double) * (size_t)ns);
     f.density = density; f.speed_of_sound = speed_of_sound;
     /* the start: near zero airspeed (not for the structure alone) */
     mcur = mach[0] > AEROEL__VG_START && ae->wing.model != AEROEL_AERO_NONE ? AEROEL__VG_START : mach[0];
     s_ = aeroel__vg_step(ae, &f, mcur, nmodes, 1, &w);
     for (u = 0; u < nmach && s_ == AEROEL_OK; u++) {
-        double h = u == 0 ? AEROEL__VG_LEAD : maxstep, gap = fabs(mach[u] - mcur);
-        int nsub = gap > h ? (int)ceil(gap / h) : 1;
-        if (gap > 0.0)
-            for (sub = 1; sub <= nsub && s_ == AEROEL_OK; sub++)
-                s_ = aeroel__vg_step(ae, &f, sub == nsub ? mach[u] : mcur + (mach[u] - mcur) * sub / nsub,
-                                     nmodes, 0, &w);
+        const double hmax = u == 0 ? AEROEL__VG_LEAD : maxstep;
+        double h = hmax, m = mcur;
+        while (m != mach[u] && s_ == AEROEL_OK) {
+            /* the rest of the gap in equal steps of at most h */
+            double rest = mach[u] - m, mt;
+            int nsub = fabs(rest) > h ? (int)ceil(fabs(rest) / h) : 1;
+            mt = nsub == 1 ? mach[u] : m + rest / nsub;
+            if (adapt) memcpy(sv, w.tr, sizeof(double) * nsv);   /* tr, ti, pvr, pvi are contiguous */
+            s_ = aeroel__vg_step(ae, &f, mt, nmodes, 0, &w);
+            if (s_ != AEROEL_OK) break;
+            if (adapt && h > hmax * (1.0 / (1 << AEROEL__VG_HALVINGS)) * 1.5 &&
+                !aeroel__vg_plain(&w, ns, nmodes, sv, sv + (size_t)ns * (size_t)nmodes,
+                                  sv + 2 * (size_t)ns * (size_t)nmodes, sv + 2 * (size_t)ns * (size_t)nmodes + nmodes)) {
+                memcpy(w.tr, sv, sizeof(double) * nsv);            /* undone, halved */
+                h *= 0.5;
+                continue;
+            }
+            m = mt;
+            if (h < hmax) h = 2.0 * h < hmax ? 2.0 * h : hmax;
+        }
         if (s_ != AEROEL_OK) break;
         for (k = 0; k < nmodes; k++) {
             sigma[(size_t)u * (size_t)nmodes + (size_t)k] = w.pvr[k];
@@ -8113,7 +8163,7 @@ static int aeroel__vg(aeroel_aeroelastic *ae, double density, double speed_of_so
         return aeroel__fail(&ae->error, AEROEL_ERR_SIZE, NULL, "nmodes", 1, nmodes,
                             "must be 1 .. ae.ndof");
     AEROEL__TRY(aeroel__vg_check(ae, density, speed_of_sound, nmach, mach));
-    return aeroel__vg_track(ae, density, speed_of_sound, nmach, mach, nmodes, sigma, omega, 0.05);
+    return aeroel__vg_track(ae, density, speed_of_sound, nmach, mach, nmodes, sigma, omega, 0.05, 1);
 }
 
 AEROEL_DEF int aeroel_vg(aeroel_aeroelastic *ae, const aeroel_flow *flow,

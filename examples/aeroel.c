@@ -737,6 +737,7 @@ typedef struct vg_findings {
     double mfirst;
     double floor_;              /* sigma at or below this is the eigensolver's
                                    round-off, not growth (1/s) */
+    double mdiv;                /* aeroel_divergence's Mach number (input) */
 } vg_findings;
 
 static void vg_find(const cli_model *m, int n, int nk, const double *mach, const double *sig,
@@ -764,6 +765,9 @@ static void vg_find(const cli_model *m, int n, int nk, const double *mach, const
         if (i >= 0 && mc < v->mfirst) { v->mfirst = mc; v->first = k; }
     }
     v->md = first_crossing(n, mach, ds, 1, v->floor_, &v->md) >= 0 ? v->md : INFINITY;
+    /* the root is zero at the divergence Mach number itself (it is followed
+       from there): that, not the interpolation between the points */
+    if (v->md < INFINITY && v->mdiv >= mach[0] && v->mdiv <= mach[n - 1]) v->md = v->mdiv;
     if (v->md < v->mfirst) { v->mfirst = v->md; v->first = -2; }
     if (have_md) aeroel_modes_free(&md);
 }
@@ -800,7 +804,7 @@ static void vg_summary(const opts *o, const cli_wing *w, const cli_model *m, int
         }
     }
     if (v->md < INFINITY)
-        printf("  divergence root: crosses zero near M %.4g (%.4g m/s)\n", v->md, v->md * m->speed_of_sound);
+        printf("  divergence root: crosses zero at M %.4g (%.4g m/s)\n", v->md, v->md * m->speed_of_sound);
     else
         printf("  divergence root: no crossing in this range\n");
     if (m->wing.model == AEROEL_AERO_NONE)
@@ -809,7 +813,7 @@ static void vg_summary(const opts *o, const cli_wing *w, const cli_model *m, int
     if (v->first == -1) printf("  first instability: none in this range\n");
     else if (v->first == -2) printf("  first instability: divergence near M %.4g\n", v->mfirst);
     else printf("  first instability: flutter of %s near M %.4g\n", v->name[v->first], v->mfirst);
-    printf("  (interpolated between points; 'aeroel flutter' refines the boundary)\n");
+    printf("  (flutter interpolated between the points; 'aeroel flutter' refines it)\n");
     if (o->csv) printf("  csv: %s\n", cli_show(o->csv));
     else printf("  the data: --csv FILE (or -o FILE; - for stdout)\n");
 }
@@ -889,7 +893,7 @@ static int cmd_vg(const opts *o, const cli_wing *w, cli_model *m)
     aeroel_aeroelastic ae;
     aeroel_flow air;
     double m0 = o->has_from ? o->from : 0.05, m1 = o->has_to ? o->to : 0.9, *mach, *sig, *om, *zeta, *spd;
-    double *ds, *dw, floor_ = 0.0;
+    double *ds, *dw, floor_ = 0.0, mdiv = INFINITY;
     int n = o->has_steps ? o->steps : 18, nk = o->has_modes ? o->modes : 6, i, k, s;
     if ((s = check_mach("--from", m0, m->wing.model)) || (s = check_mach("--to", m1, m->wing.model))) return s;
     if (m1 < m0) return usage("--to must not be below --from%s", "");
@@ -911,7 +915,7 @@ static int cmd_vg(const opts *o, const cli_wing *w, cli_model *m)
     }
     air = cli_air(m->density, m->speed_of_sound);
     s = aeroel_vg(&ae, &air, n, mach, nk, sig, om);
-    if (s == AEROEL_OK) s = aeroel_vg_static(&ae, &air, n, mach, ds, dw, NULL);
+    if (s == AEROEL_OK) s = aeroel_vg_static(&ae, &air, n, mach, ds, dw, &mdiv);
     /* the round-off floor of the library's stability test, 1e-13 times the
        spectral radius of A, taken at the path's ends (it grows with M) */
     for (i = 0; s == AEROEL_OK && i < 2; i++) {
@@ -959,6 +963,7 @@ static int cmd_vg(const opts *o, const cli_wing *w, cli_model *m)
         v.wc = v.mc + nk;
         v.wn = v.wc + nk;
         v.floor_ = floor_;
+        v.mdiv = mdiv;
         vg_find(m, n, nk, mach, sig, om, ds, &v);
         if (!o->csv || strcmp(o->csv, "-") != 0) vg_summary(o, w, m, n, nk, mach, spd, sig, om, &v);
         s = 0;

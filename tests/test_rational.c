@@ -483,6 +483,74 @@ static void test_search_paths(int all)
            nfast, ncoal, worst_m, worst_f);
 }
 
+/* 6. the V-g agrees with the search: on the default path (M 0.05 ... 0.9 in
+ * 18 points, 6 branches, the divergence root of aeroel_vg_static), the
+ * first point where a branch's sigma exceeds the round-off floor (1e-13
+ * times the spectral radius of A, the search's own) is the first point at
+ * or above the search's boundary, and of the same kind (a branch for
+ * flutter, the divergence root for divergence). TN-2121 wing 3's B1
+ * (heavily damped, its frequency doubling over M 0.25 - 0.31 where it
+ * coalesces with B2) once jumped to a real root in one step of 0.05 and the
+ * V-g found its first flutter at M 0.81, the search at 0.3218; wing 1's
+ * flutter read as divergence. make test: those two and the subset's
+ * Goland and Fig. 13 wings; rational-full: every example wing. */
+static void test_vg_vs_search(int all)
+{
+    static const char *const few[] = {"tn2121_03", "tn2121_01", "goland", "table5_m70_a045", "table1_beam"};
+    enum { NM = 18, NK = 6 };
+    int iw, nw = all ? NWINGS : (int)(sizeof few / sizeof few[0]), n = 0;
+    TEST_GROUP(all ? "V-g: the first instability at the search's boundary, every example wing"
+                   : "V-g: the first instability at the search's boundary, 5 example wings");
+    for (iw = 0; iw < nw; iw++) {
+        const char *name = all ? wing_files[iw] : few[iw];
+        rwing w;
+        aeroel_instability r;
+        double mach[NM], sg[NM * NK], om[NM * NK], ds[NM], dw[NM], floor_ = 0.0, *A;
+        int i, k, ns, first = -1, kind = 0;
+        if (rwing_open(&w, name, -1) != AEROEL_OK) { CHECK(0, "%s: open", name); continue; }
+        for (i = 0; i < NM; i++) mach[i] = 0.05 + 0.05 * i;
+        CHECK_STATUS(aeroel_vg(&w.ae, FLOW(w.m.density, w.m.speed_of_sound), NM, mach, NK, sg, om), AEROEL_OK);
+        CHECK_STATUS(aeroel_vg_static(&w.ae, FLOW(w.m.density, w.m.speed_of_sound), NM, mach, ds, dw, NULL),
+                     AEROEL_OK);
+        CHECK_STATUS(aeroel_stability(&w.ae, FLOW(w.m.density, w.m.speed_of_sound), NULL, &r), AEROEL_OK);
+        ns = w.ae.nstate;
+        A = (double *)malloc(sizeof(double) * ((size_t)ns * ns + 2 * (size_t)ns));
+        for (i = 0; A && i < NM; i += NM - 1) {     /* the floor at the path's ends */
+            aeroel_flow f;
+            int j;
+            f.density = w.m.density; f.speed_of_sound = w.m.speed_of_sound; f.mach = mach[i];
+            CHECK_STATUS(aeroel_state_matrix(&w.ae, &f, A, ns), AEROEL_OK);
+            CHECK_STATUS(aeroel_eigvals(ns, A, ns, A + (size_t)ns * ns, A + (size_t)ns * ns + ns), AEROEL_OK);
+            for (j = 0; j < ns; j++) {
+                double fl = 1e-13 * hypot(A[(size_t)ns * ns + j], A[(size_t)ns * ns + ns + j]);
+                if (fl > floor_) floor_ = fl;
+            }
+        }
+        free(A);
+        for (i = 0; i < NM && first < 0; i++) {
+            for (k = 0; k < NK; k++)
+                if (sg[i * NK + k] > floor_) { first = i; kind = AEROEL_FLUTTER; }
+            if (first < 0 && ds[i] > floor_) { first = i; kind = AEROEL_DIVERGENCE; }
+        }
+        n++;
+        if (r.type == AEROEL_STABLE || !(r.mach <= mach[NM - 1])) {
+            CHECK(first < 0, "%s: stable to M 0.9 by the search, and by the V-g (first unstable point %d)", name,
+                  first);
+        } else {
+            /* the first point at or above the boundary (1e-9: the search's
+               M and a grid point may coincide) */
+            int expect = 0;
+            while (expect < NM && mach[expect] < r.mach - 1e-9) expect++;
+            CHECK(first == expect, "%s: the V-g's first unstable point M %.2f, the search's boundary M %.5f "
+                                   "(first point at or above it: %.2f)", name, first >= 0 ? mach[first] : NAN,
+                  r.mach, expect < NM ? mach[expect] : NAN);
+            CHECK(kind == r.type, "%s: the V-g's instability is a %s, the search's a %s", name,
+                  aeroel_instability_name(kind), aeroel_instability_name(r.type));
+        }
+    }
+    printf("   %d wings\n", n);
+}
+
 /* 5. M_f of the Fig. 13 wing does not depend on n: the crossing Re lambda = 0
  * itself, not a threshold (issue 12: to 1e-5 for n = 12 ... 32) */
 static void test_mf_convergence(void)
@@ -523,6 +591,7 @@ void test_rational(void)
     test_left_vector();
     test_search_paths(0);
     test_mf_convergence();
+    test_vg_vs_search(0);
 }
 
 /* the two studies on every example wing (make sweep-check) */
@@ -530,4 +599,5 @@ void test_rational_full(void)
 {
     test_every_eigenvalue(1);
     test_search_paths(1);
+    test_vg_vs_search(1);
 }
