@@ -7609,7 +7609,8 @@ static int aeroel__argmax_re(int n, const double *wr, const double *wi)
 
 /* Frequency coalescence of the unstable mode (frequency wk, growth gk at the
  * onset m1): the lowest natural modes are followed along the path from m0 to
- * m1 by eigenvector correlation (aeroel_vg, 11 points); the unstable branch
+ * m1 by eigenvector correlation (aeroel_vg's tracking, 11 points, a step
+ * halved where it does not continue every branch plainly); the unstable branch
  * is the one that ends nearest the unstable eigenvalue, its neighbour the
  * branch nearest to it in frequency at the onset. Coalescence: the two
  * have come together by more than half of their separation at m0. */
@@ -7629,7 +7630,7 @@ static int aeroel__coalescence(aeroel_aeroelastic *ae, double density, double so
     sg = (double *)aeroel__alloc(&ae->alloc, sizeof(double) * 2 * AEROEL__COAL_PATH * (size_t)nm);
     if (!sg) return AEROEL_ERR_NOMEM;
     om = sg + (size_t)AEROEL__COAL_PATH * (size_t)nm;
-    s_ = aeroel__vg_track(ae, density, sos, AEROEL__COAL_PATH, mach, nm, sg, om, 1.0, 0);
+    s_ = aeroel__vg_track(ae, density, sos, AEROEL__COAL_PATH, mach, nm, sg, om, 1.0, 1);
     res->nclassify = AEROEL__COAL_PATH;
     if (s_ == AEROEL_OK) {
         for (i = 0; i < nm; i++) {               /* the unstable branch */
