@@ -4,6 +4,7 @@
  * example wings, the left vector and d lambda / dM, and the boundary search on
  * T against the full eigen-decompositions (make test: on 8 of the wings;
  * build/tests rational-full, run by make sweep-check: on all 31). */
+#include <float.h>
 #include <stdlib.h>
 #include <string.h>
 #include "test.h"
@@ -253,13 +254,94 @@ static void refine_on_A(int ns, const double *A, double *lam, double *x, double 
     }
 }
 
+/* The same in long double (64-bit mantissa on x86: 2^11 times less
+ * round-off), from the double-refined value: in double the refinement
+ * itself stops at eps ||A|| / |lambda| times the condition (||A|| ~
+ * omega_max^2, the stiffest mode's: ~1e-10 relative for a slow lag root),
+ * so where T and A differ by more than 1e-10 this is the reference.
+ * Returns 0 where long double is no wider than double (no reference). */
+static int refine_on_A_ld(int ns, const double *A, double *lam, const double *x0)
+{
+    typedef long double ld;
+    ld *M, *y, *x, lr = lam[0], li = lam[1];
+    int it, i, j, k, ok = 1;
+    if (LDBL_MANT_DIG <= DBL_MANT_DIG) return 0;
+    M = (ld *)malloc(sizeof(ld) * (2 * (size_t)ns * ns + 4 * (size_t)ns));
+    if (!M) return 0;
+    y = M + 2 * (size_t)ns * ns; x = y + 2 * (size_t)ns;
+    for (i = 0; i < 2 * ns; i++) x[i] = x0[i];
+    for (it = 0; it < 3 && ok; it++) {
+        ld ur = 0.0L, yr = 0.0L, yi = 0.0L, nr = 0.0L, q;
+        for (i = 0; i < ns; i++)
+            for (j = 0; j < ns; j++) {
+                M[2 * ((size_t)i * ns + j)] = (ld)A[(size_t)i * ns + j] - (i == j ? lr : 0.0L);
+                M[2 * ((size_t)i * ns + j) + 1] = i == j ? -li : 0.0L;
+            }
+        for (i = 0; i < 2 * ns; i++) y[i] = x[i];
+        for (k = 0; k < ns && ok; k++) {      /* LU with partial pivoting, y carried */
+            int p = k;
+            ld best = -1.0L, pr, pi, qq;
+            for (i = k; i < ns; i++) {
+                ld v = fabsl(M[2 * ((size_t)i * ns + k)]) + fabsl(M[2 * ((size_t)i * ns + k) + 1]);
+                if (v > best) { best = v; p = i; }
+            }
+            if (!(best > 0.0L)) { ok = 0; break; }
+            for (j = 0; j < 2 * ns; j++) { ld t = M[2 * (size_t)k * ns + j]; M[2 * (size_t)k * ns + j] = M[2 * (size_t)p * ns + j]; M[2 * (size_t)p * ns + j] = t; }
+            for (j = 0; j < 2; j++) { ld t = y[2 * k + j]; y[2 * k + j] = y[2 * p + j]; y[2 * p + j] = t; }
+            pr = M[2 * ((size_t)k * ns + k)]; pi = M[2 * ((size_t)k * ns + k) + 1]; qq = pr * pr + pi * pi;
+            for (i = k + 1; i < ns; i++) {
+                ld ar = M[2 * ((size_t)i * ns + k)], ai = M[2 * ((size_t)i * ns + k) + 1];
+                ld mr = (ar * pr + ai * pi) / qq, mi = (ai * pr - ar * pi) / qq;
+                if (mr == 0.0L && mi == 0.0L) continue;
+                for (j = k + 1; j < ns; j++) {
+                    ld br = M[2 * ((size_t)k * ns + j)], bi = M[2 * ((size_t)k * ns + j) + 1];
+                    M[2 * ((size_t)i * ns + j)] -= mr * br - mi * bi;
+                    M[2 * ((size_t)i * ns + j) + 1] -= mr * bi + mi * br;
+                }
+                y[2 * i] -= mr * y[2 * k] - mi * y[2 * k + 1];
+                y[2 * i + 1] -= mr * y[2 * k + 1] + mi * y[2 * k];
+            }
+        }
+        for (i = ns - 1; i >= 0 && ok; i--) {
+            ld sr = y[2 * i], si = y[2 * i + 1], pr = M[2 * ((size_t)i * ns + i)], pi = M[2 * ((size_t)i * ns + i) + 1];
+            ld qq = pr * pr + pi * pi;
+            for (k = i + 1; k < ns; k++) {
+                ld ar = M[2 * ((size_t)i * ns + k)], ai = M[2 * ((size_t)i * ns + k) + 1];
+                sr -= ar * y[2 * k] - ai * y[2 * k + 1];
+                si -= ar * y[2 * k + 1] + ai * y[2 * k];
+            }
+            y[2 * i] = (sr * pr + si * pi) / qq;
+            y[2 * i + 1] = (si * pr - sr * pi) / qq;
+        }
+        if (!ok) break;
+        for (i = 0; i < ns; i++) {
+            ur += x[2 * i] * x[2 * i] + x[2 * i + 1] * x[2 * i + 1];
+            yr += x[2 * i] * y[2 * i] + x[2 * i + 1] * y[2 * i + 1];
+            yi += x[2 * i] * y[2 * i + 1] - x[2 * i + 1] * y[2 * i];
+        }
+        q = yr * yr + yi * yi;
+        lr += ur * yr / q;
+        li += -ur * yi / q;
+        for (i = 0; i < 2 * ns; i++) nr += y[i] * y[i];
+        nr = sqrtl(nr);
+        for (i = 0; i < 2 * ns; i++) x[i] = y[i] / nr;
+    }
+    if (ok) { lam[0] = (double)lr; lam[1] = (double)li; }
+    free(M);
+    return ok;
+}
+
 /* 2. every eigenvalue of A, refined on T from the QR value and A's vector,
  * stays there: to 1e-10 of A's eigenvalue (the QR value, or where that is
  * more than 1e-11 away, the QR value refined on A by inverse iteration: the
- * QR values carry errors up to ~2e-10 relative, eps ||A|| times the
- * condition number, that the inverse iteration removes) or, where T's own
- * first-order error bound eps theta ||y|| / |lambda| is larger (a few lag
- * roots, whose elimination into T is ill-conditioned: 2e-8), to that bound;
+ * QR values carry errors up to ~2e-8 relative, eps ||A|| times the
+ * condition number, that the inverse iteration removes; where T is still
+ * more than 1e-10 away, refined again in long double, since in double the
+ * refinement stops near 1e-10 itself) or, where T's own first-order error
+ * bound eps theta ||y|| / |lambda| is larger (two slow real lag roots of
+ * |lambda| 2.4 and 6.2 beside ||RK|| ~ omega_max^2, at 1.8e-10 and 2.7e-10
+ * of the long-double value: double precision cannot hold them to 1e-10), to
+ * that bound;
  * the backward error of T at round-off, and distinct eigenvalues of A stay
  * distinct on T */
 static void test_every_eigenvalue(int all)
@@ -310,6 +392,8 @@ static void test_every_eigenvalue(int all)
                     refine_on_A(ns, A, ref, xa, work);
                     e = hypot(l[0] - ref[0], l[1] - ref[1]) / hypot(ref[0], ref[1]);
                     nrefined++;
+                    if (e > 1e-10 && refine_on_A_ld(ns, A, ref, xa))
+                        e = hypot(l[0] - ref[0], l[1] - ref[1]) / hypot(ref[0], ref[1]);
                 }
                 {   /* T's own condition: |d lambda| <= ||y|| ||dT|| for ||x|| = 1 and
                        y^H T' x = 1; a perturbation of eps theta(lambda), the size of
@@ -328,7 +412,11 @@ static void test_every_eigenvalue(int all)
                     etol = 1e-10;
                     if (kap > etol) {      /* T itself cannot hold it to 1e-10 */
                         etol = kap;
-                        if (e > 1e-10) nkappa++;
+                        if (e > 1e-10) {
+                            nkappa++;
+                            printf("   %s M %g: %.9g%+.9gi: T against A %.2g, T's condition bound %.2g\n",
+                                   STUDY_WING(iw), f.mach, ref[0], ref[1], e, kap);
+                        }
                     }
                 }
                 if (e > worst) worst = e;
