@@ -179,11 +179,12 @@ static int sweep_fig(const char *dir, int vs_sweep, const int want[2])
     cli_wing w;
     enum { NP = 181 };               /* 181 ply angles (1 deg), 37 sweeps (2.5 deg) */
     double x[NP], y[2][4][2][NP];  /* [Mach/frequency][curve][flutter/divergence][point] */
+    double zero[NP];               /* 0 where a curve diverges (the frequency figures) */
     point pts[4][NP];
     int np = vs_sweep ? 37 : 181;
     cli_series s[8];
     char names[8][64];
-    int models[2], nm = 0, nc, i, c, j, ns, freq;
+    int models[2], nm = 0, nc, i, c, j, ns, freq, pos;
     double thetas[2] = {-20.0, -30.0};
     FILE *csv[2] = {NULL, NULL}, *g;
     if (load("table5.ini", &w)) return 1;
@@ -216,7 +217,9 @@ static int sweep_fig(const char *dir, int vs_sweep, const int want[2])
             y[0][c][0][i] = y[0][c][1][i] = y[1][c][0][i] = y[1][c][1][i] = NAN;
             if (p->type == AEROEL_FLUTTER || p->type == AEROEL_DIVERGENCE) {
                 y[0][c][p->type == AEROEL_DIVERGENCE][i] = p->mach;
-                y[1][c][p->type == AEROEL_DIVERGENCE][i] = p->freq;
+                /* divergence: the zero-frequency instability (the paper's
+                   Fig. 6 and 15 plot it so, on the x range of Fig. 5, 14) */
+                y[1][c][p->type == AEROEL_DIVERGENCE][i] = p->type == AEROEL_DIVERGENCE ? 0.0 : p->freq;
             }
             for (freq = 0; freq < 2; freq++)
                 if (csv[freq])
@@ -232,11 +235,14 @@ static int sweep_fig(const char *dir, int vs_sweep, const int want[2])
         if (!want[freq]) continue;
         memset(s, 0, sizeof s);
         ns = 0;
+        pos = 0;
         for (c = 0; c < nc; c++)
             for (j = 0; j < 2; j++) {
                 int model = models[vs_sweep ? c % nm : c], any = 0, k;
                 for (k = 0; k < np; k++) if (y[freq][c][j][k] == y[freq][c][j][k]) any = 1;
-                if (!any || (freq && j == 1)) continue;   /* divergence has no frequency */
+                if (!any) continue;
+                pos++;              /* the Mach figure's position: the same colour in both */
+                if (freq && j == 1) continue;   /* divergence: one series below */
                 if (vs_sweep)
                     snprintf(names[ns], sizeof names[ns], "theta %g, %s, %s", thetas[c / nm], cli_aero_name(model),
                              j ? "divergence" : "flutter");
@@ -248,8 +254,24 @@ static int sweep_fig(const char *dir, int vs_sweep, const int want[2])
                 s[ns].y = y[freq][c][j];
                 s[ns].stride = 1;
                 s[ns].dots = 2;
+                s[ns].colour = pos;
                 ns++;
             }
+        if (freq) {   /* divergence, of any curve, at zero frequency: one series */
+            int any = 0, k;
+            for (k = 0; k < np; k++) {
+                zero[k] = NAN;
+                for (c = 0; c < nc; c++)
+                    if (y[1][c][1][k] == y[1][c][1][k]) zero[k] = 0.0;
+                if (zero[k] == 0.0) any = 1;
+            }
+            if (any) {
+                s[ns].name = "divergence (zero frequency)";
+                s[ns].n = np; s[ns].x = x; s[ns].y = zero; s[ns].stride = 1; s[ns].dots = 2;
+                s[ns].colour = 9;
+                ns++;
+            }
+        }
         if (!(g = out(dir, fig, "svg"))) return 1;
         cli_svg_begin(g, 760, 500);
         {
@@ -258,7 +280,7 @@ static int sweep_fig(const char *dir, int vs_sweep, const int want[2])
                      !strcmp(fig, "fig5") ? "Fig. 5" : !strcmp(fig, "fig6") ? "Fig. 6" : !strcmp(fig, "fig14") ? "Fig. 14" : "Fig. 15",
                      freq ? "frequency" : "Mach number", vs_sweep ? "sweep" : "ply angle", vs_sweep ? "" : ", sweep 0");
             cli_svg_panel(g, 0, 0, 760, 500, title, vs_sweep ? "sweep angle Lambda (deg, positive aft)" : "ply angle theta (deg)",
-                          freq ? "flutter frequency (rad/s)" : "instability Mach number", ns, s, 0.0, NAN, NAN);
+                          freq ? "instability frequency (rad/s)" : "instability Mach number", ns, s, 0.0, NAN, NAN);
         }
         cli_svg_end(g);
         if (fclose(g) != 0) return 1;

@@ -580,6 +580,18 @@ if [ -n "$PLOTS" ] && [ -d "$PLOTS" ] && [ "$part_k" -eq 1 ]; then
     [ -f "$PLOTS/flutter_mode.svg" ] && check "flutter_mode: 2 x 41 stations in the CSV" \
         [ "$(grep -c '^goland.ini,' "$PLOTS/flutter_mode.csv")" = 41 -a "$(grep -c '^table5_m70_a045.ini,' "$PLOTS/flutter_mode.csv")" = 41 ]
     [ -f "$PLOTS/loads.svg" ] && check "loads: 12 panels of 4 series" svg_check "$PLOTS/loads.svg" 48
+    # the frequency figures on the Mach figures' x range: divergence drawn
+    # at zero frequency (one series), flutter as in fig5 / fig14
+    [ -f "$PLOTS/fig6.svg" ] && check "fig6: flutter of both models and divergence at zero frequency" \
+        svg_check "$PLOTS/fig6.svg" 3
+    [ -f "$PLOTS/fig15.svg" ] && check "fig15: four flutter curves and divergence at zero frequency" \
+        svg_check "$PLOTS/fig15.svg" 5
+    for _p in "fig5 fig6 -90 90" "fig14 fig15 -45 45"; do
+        set -- $_p
+        [ -f "$PLOTS/$1.svg" ] && [ -f "$PLOTS/$2.svg" ] && check "$2: the x axis of $1 ($3 .. $4)" \
+            sh -c 'for f in "$1" "$2"; do grep -q ">$3</text>" "$f" && grep -q ">$4</text>" "$f" || exit 1; done' \
+            _ "$PLOTS/$1.svg" "$PLOTS/$2.svg" "$3" "$4"
+    done
 fi
 
 echo "$pass passed, $fail failed"
