@@ -51,7 +51,7 @@ static int table2_row(const char *label, double width, double depth, int hoop, i
         fprintf(stderr, "structure: %s: %s\n", label, aeroel_strerror(s));
         return 1;
     }
-    printf("  %-44s %8.2f %8.1f   %+6.1f%% %+6.1f%%   %+6.1f%% %+6.1f%%\n", label,
+    printf("  %-31s %7.2f %6.1f  %+5.1f%% %+5.1f%%  %+5.1f%% %+5.1f%%\n", label,
            md.omega[0], md.omega[1], 100 * (md.omega[0] / 55.31 - 1),
            100 * (md.omega[1] / 345.6 - 1), 100 * (md.omega[0] / 56.86 - 1),
            100 * (md.omega[1] / 353.1 - 1));
@@ -66,26 +66,28 @@ int main(void)
 
     printf("aeroel %d.%d.%d - structural validation\n\n", AEROEL_VERSION_MAJOR,
            AEROEL_VERSION_MINOR, AEROEL_VERSION_PATCH);
-    printf("Table 2: Table 1 CAS box beam (45 deg), clamped-free, omega in rad/s, 24 functions per field\n");
-    printf("  %-44s %8s %8s   %-15s   %-15s\n", "reading", "omega_1", "omega_2",
-           "vs Librescu&Na", "vs the paper");
-    printf("  %-44s %8.2f %8.1f\n", "Librescu & Na (paper ref. [46])", 55.31, 345.6);
-    printf("  %-44s %8.2f %8.1f\n", "the paper (Sina et al. 2013)", 56.86, 353.1);
-    bad |= table2_row("aeroel: mid-line dims, paper hoop (default)", 0.254, 0.068, AEROEL_HOOP_PAPER, 0, AS_IS);
+    printf("Table 2: the Table 1 CAS box beam (45 deg), clamped-free, 24 functions per\n"
+           "  field, omega in rad/s; aeroel's default: mid-line dimensions, the paper's\n"
+           "  hoop reduction; each variant below changes that one thing\n");
+    printf("  %-31s %7s %6s  %-14s %s\n", "reading", "omega_1", "omega_2", "vs Librescu&Na",
+           "vs the paper");
+    printf("  %-31s %7.2f %6.1f\n", "Librescu & Na (paper ref. [46])", 55.31, 345.6);
+    printf("  %-31s %7.2f %6.1f\n", "the paper (Sina et al. 2013)", 56.86, 353.1);
+    bad |= table2_row("aeroel (default)", 0.254, 0.068, AEROEL_HOOP_PAPER, 0, AS_IS);
     bad |= table2_row("  full hoop reduction", 0.254, 0.068, AEROEL_HOOP_FULL, 0, AS_IS);
-    bad |= table2_row("  flange through-wall shear dropped", 0.254, 0.068, AEROEL_HOOP_PAPER, 1, AS_IS);
+    bad |= table2_row("  flange wall shear dropped", 0.254, 0.068, AEROEL_HOOP_PAPER, 1, AS_IS);
     bad |= table2_row("  free warping (a66 = 0)", 0.254, 0.068, AEROEL_HOOP_PAPER, 0, FREE_WARPING);
     bad |= table2_row("  shear-rigid", 0.254, 0.068, AEROEL_HOOP_PAPER, 0, SHEAR_RIGID);
-    bad |= table2_row("  no bending-twist coupling (a37 = 0)", 0.254, 0.068, AEROEL_HOOP_PAPER, 0, NO_COUPLING);
-    bad |= table2_row("  outer dims (mid-line 0.244 x 0.058)", 0.244, 0.058, AEROEL_HOOP_PAPER, 0, AS_IS);
-    printf("  verdict: aeroel is 6-7 %% above the paper and 8-10 %% above Librescu & Na with\n"
-           "  every modelling choice; only the outer dimensions come below. README.md, section\n"
-           "  \"Table 2\", explains the difference.\n\n");
+    bad |= table2_row("  no bending-twist (a37 = 0)", 0.254, 0.068, AEROEL_HOOP_PAPER, 0, NO_COUPLING);
+    bad |= table2_row("  outer dims, 0.244 x 0.058", 0.244, 0.058, AEROEL_HOOP_PAPER, 0, AS_IS);
+    printf("  verdict: aeroel is 6-7 %% above the paper and 8-10 %% above Librescu & Na\n"
+           "  with every modelling choice; only the outer dimensions come below.\n"
+           "  README.md, section \"Table 2\", explains the difference.\n\n");
 
-    printf("Table 5 wing versus ply angle (paper Fig. 3-4): CAS, L = 14 m, 16 functions per field\n");
+    printf("Table 5 wing vs ply angle (the paper's Fig. 3-4): CAS, L = 14 m, 16 functions\n");
     printf("  omega in rad/s, B bending / T torsion / S shear (the largest strain-energy\n"
            "  share); a33, a37, a77 in N m^2\n");
-    printf("  %5s %10s %10s %10s %10s  %10s %10s %10s\n", "theta", "omega_1", "omega_2", "omega_3",
+    printf("  %5s %9s %9s %9s %9s  %9s %9s %9s\n", "theta", "omega_1", "omega_2", "omega_3",
            "omega_4", "a33", "a37", "a77");
     for (th = 0; th <= 90; th += 5) {
         aeroel_section sec;
@@ -97,10 +99,10 @@ int main(void)
         }
         printf("  %5d", th);
         for (k = 0; k < 4; k++)
-            printf(" %8.4f %c", md.omega[k], "BTS"[md.type[k] >= 0 && md.type[k] <= 2 ? md.type[k] : 0]);
+            printf(" %7.3f %c", md.omega[k], "BTS"[md.type[k] >= 0 && md.type[k] <= 2 ? md.type[k] : 0]);
         /* a37 vanishes at 0 and 90 deg; round-off below 1e-12 of sqrt(a33 a77)
            prints as the 0 it is */
-        printf("  %10.4e %10.4e %10.4e\n", sec.a33,
+        printf("  %9.3e %9.3e %9.3e\n", sec.a33,
                fabs(sec.a37) <= 1e-12 * sqrt(sec.a33 * sec.a77) ? 0.0 : sec.a37, sec.a77);
         aeroel_modes_free(&md);
     }

@@ -167,19 +167,6 @@ static void analyse(const char *path, int model, int swap, double Mexp, result *
 
 static double pct(double v, double ref) { return 100.0 * (v / ref - 1.0); }
 
-/* "value +pp%" in width w (value printed with fmt, error against ref in
- * whole percent, never "-0"); "-" when there is no value */
-static void cell(double v, double ref, const char *fmt, int w)
-{
-    char b[48], p[16];
-    long e;
-    if (!(v > 0)) { printf("%*s", w, "-"); return; }
-    e = lround(pct(v, ref));
-    snprintf(p, sizeof p, "%+ld%%", e);
-    snprintf(b, sizeof b, fmt, v);
-    printf("%*s %5s", w - 6, b, p);
-}
-
 /* prints a table; returns the median |f error| in percent (NAN if none) */
 static double table(const char *dir, int model, int swap, int verbose, double *worst, result *res)
 {
@@ -192,29 +179,29 @@ static double table(const char *dir, int model, int swap, int verbose, double *w
         if (res[i].direct) direct = 1;
     }
     if (verbose) {
-        printf("\n%s aerodynamics, stiffness columns read %s:\n", model == AEROEL_AERO_COMPRESSIBLE ? "Compressible" : "Incompressible",
+        printf("\n%s aerodynamics, stiffness read %s:\n", model == AEROEL_AERO_COMPRESSIBLE ? "Compressible" : "Incompressible",
                swap ? "EI first (GJ = second column)" : "GJ first (EI = second column)");
-        printf("%-4s %3s | %5s %11s %11s | %6s | %4s %11s %11s %11s | %-4s\n", "wing", "swp", "M_exp",
-               "M_NACA", "M_paper", direct ? "rho" : "rho*", "f_ex", "f_NACA", "f_paper", "f_aeroel", "mode");
+        printf("%2s %4s  %5s %6s %7s  %5s  %5s %6s %7s %8s %5s  %s\n", "#", "swp", "M_exp", "M_NACA", "M_paper",
+               direct ? "rho" : "rho*", "f_exp", "f_NACA", "f_paper", "f_aeroel", "err", "mode");
     }
     for (i = 0; i < NW; i++) {
         const result *r = &res[i];
         if (verbose) {
-            printf("%-4d %3.0f | %5.2f ", i + 1, 0.0 + (i == 0 || i == 1 ? 0 : i == 2 || i == 5 || i == 8 ? 15 : i == 4 || i == 10 ? 30 : i == 6 || i == 7 || i == 9 ? 60 : 45),
+            char e[16] = "-";
+            printf("%2d %4.0f  %5.2f ", i + 1, 0.0 + (i == 0 || i == 1 ? 0 : i == 2 || i == 5 || i == 8 ? 15 : i == 4 || i == 10 ? 30 : i == 6 || i == 7 || i == 9 ? 60 : 45),
                    t4[i][0]);
-            cell(t4[i][1], t4[i][0], "%.3f", 11);
-            printf(" ");
-            cell(t4[i][2], t4[i][0], "%.3f", 11);
-            printf(" | ");
-            if (r->ok) printf("%6.3f", r->rho); else printf("%6s", "-");
-            printf(" | %4.0f ", t4[i][3]);
-            cell(t4[i][4], t4[i][3], "%.1f", 11);
-            printf(" ");
-            cell(t4[i][5], t4[i][3], "%.1f", 11);
-            printf(" ");
-            if (r->ok) cell(r->fhz, t4[i][3], "%.1f", 11); else printf("%11s", "-");
-            printf(" | %-4s", r->code);
-            if (r->direct && r->ok) printf("  M_f = %.3f (%+ld%%)", r->mach, lround(pct(r->mach, t4[i][0])));
+            if (t4[i][1] > 0) printf("%6.3f ", t4[i][1]); else printf("%6s ", "-");
+            printf("%7.3f  ", t4[i][2]);
+            if (r->ok) printf("%5.3f  ", r->rho); else printf("%5s  ", "-");
+            printf("%5.0f ", t4[i][3]);
+            if (t4[i][4] > 0) printf("%6.1f ", t4[i][4]); else printf("%6s ", "-");
+            printf("%7.1f ", t4[i][5]);
+            if (r->ok && r->fhz > 0) {
+                printf("%8.1f ", r->fhz);
+                snprintf(e, sizeof e, "%+ld%%", lround(pct(r->fhz, t4[i][3])));
+            } else printf("%8s ", "-");
+            printf("%5s  %s", e, r->code);
+            if (r->direct && r->ok) printf("\n     [M_f = %.3f (%+ld%%)]", r->mach, lround(pct(r->mach, t4[i][0])));
             if (r->why[0]) printf("\n     [%s]", r->why);
             printf("\n");
         }
@@ -228,13 +215,14 @@ static double table(const char *dir, int model, int swap, int verbose, double *w
 #define MED(a, k) ((k) ? ((k) % 2 ? (a)[(k) / 2] : 0.5 * ((a)[(k) / 2 - 1] + (a)[(k) / 2])) : NAN)
     *worst = n ? errs[n - 1] : NAN;
     if (verbose) {
-        printf("|f_f error| vs experiment, median and largest: aeroel %.1f %%, %.1f %% (%d of %d wings);\n"
-               "  the paper %.1f %%, %.1f %%; NACA's analysis %.1f %%, %.1f %% (%d wings)\n",
+        printf("|f error| against experiment, median / largest: aeroel %.1f / %.1f %%\n"
+               "  (%d of %d wings); the paper %.1f / %.1f %%; NACA's analysis %.1f / %.1f %%\n"
+               "  (%d wings)\n",
                MED(errs, n), *worst, n, NW, MED(ep, np), ep[np - 1], MED(en, nn), en[nn - 1], nn);
-        printf("verdict: at the density that puts aeroel's boundary at the measured Mach number,\n"
-               "  its flutter frequency is within %.0f %% of experiment on half the wings; the\n"
-               "  Mach number is matched by construction, so this table checks frequencies and\n"
-               "  plausible densities, not the flutter speed itself.\n", MED(errs, n));
+        printf("verdict: at the density that puts aeroel's boundary at the measured Mach\n"
+               "  number, its flutter frequency is within %.0f %% of experiment on half the\n"
+               "  wings; the Mach number is matched by construction, so this table checks\n"
+               "  frequencies and plausible densities, not the flutter speed itself.\n", MED(errs, n));
     }
     return n == NW ? MED(errs, n) : (n ? MED(errs, n) : NAN);
 #undef MED
@@ -264,17 +252,17 @@ int main(int argc, char **argv)
         models[nm++] = AEROEL_AERO_INCOMPRESSIBLE;
         if (cli_compressible_available()) models[nm++] = AEROEL_AERO_COMPRESSIBLE;
     }
-    printf("aeroel %d.%d.%d - NACA TN-2121 validation (Barmby, Cunningham & Garrick 1950; data of\n"
-           "Sina, Farsadi & Haddadpour 2013, Tables 3 and 4)\n\n"
-           "The paper gives neither the test density nor the CG offsets (x_alpha = 0 here).\n"
-           "Matched point: rho* is the density (kg/m^3, a = 340 m/s) at which aeroel puts the\n"
-           "flutter boundary at the measured Mach number M_exp; f_aeroel is aeroel's flutter\n"
-           "frequency there. M is matched by construction: compare frequencies, and judge rho*\n"
-           "(the tunnel ran air below atmospheric density). Errors are against experiment.\n"
-           "Frequencies in Hz; swp: sweep (deg); the error of a Mach number or frequency\n"
-           "beside it, in %% of experiment. mode: BD / TD bending- / torsion-dominant flutter\n"
-           "with frequency coalescence, PB / PT without, DB / DT divergence (bending slope /\n"
-           "twist), - none.\n",
+    printf("aeroel %d.%d.%d - NACA TN-2121 validation (Barmby, Cunningham & Garrick\n"
+           "1950; data of Sina, Farsadi & Haddadpour 2013, Tables 3 and 4)\n\n"
+           "The paper gives neither the test density nor the CG offsets (x_alpha = 0\n"
+           "here). Matched point: rho* is the density (kg/m^3, a = 340 m/s) at which\n"
+           "aeroel puts the flutter boundary at the measured Mach number M_exp; f_aeroel\n"
+           "is aeroel's flutter frequency there. M is matched by construction: compare\n"
+           "frequencies, and judge rho* (the tunnel ran air below atmospheric density).\n"
+           "#: wing; swp: sweep (deg); frequencies in Hz; err: f_aeroel's error in %% of\n"
+           "f_exp. mode: BD / TD bending- / torsion-dominant flutter with frequency\n"
+           "coalescence, PB / PT without, DB / DT divergence (bending slope / twist),\n"
+           "- none.\n",
            AEROEL_VERSION_MAJOR, AEROEL_VERSION_MINOR, AEROEL_VERSION_PATCH);
     for (j = 0; j < nm; j++) {
         double wA, wB, mA, mB;
@@ -294,8 +282,8 @@ int main(int argc, char **argv)
                    "  GJ first: %.1f %%, %.1f %%, %d wings;  EI first: %.1f %%, %.1f %%, %d wings\n",
                    cli_aero_name(models[j]), mA, wA, bad[0], mB, wB, bad[1]);
             gjfirst = bad[0] != bad[1] ? bad[0] < bad[1] : (mA == mA && (!(mB == mB) || mA < mB));
-            printf("  -> the %s reading fits better (plausible densities first,\n"
-                   "     then the median frequency error).\n",
+            printf("  -> the %s reading fits better\n"
+                   "     (plausible densities first, then the median frequency error).\n",
                    gjfirst ? "GJ-first (EI = second column)" : "EI-first (GJ = second column)");
         }
         if (j == 0 && !quick) {   /* the same for either aerodynamic model */
