@@ -1052,8 +1052,10 @@ AEROEL_DEF int aeroel_divergence(aeroel_aeroelastic *ae, const aeroel_flow *flow
  * state-space boundary. The same structure, sweep terms, lift slope and
  * normalisation; the loads of harmonic motion at the reduced frequency
  * k = |Im p| b / U_n, iterated to consistency. The six lowest natural modes
- * are followed from mach_from (default step 0.05); the first whose damping
- * Re p turns positive is refined to tol. res->code is "PB" or "PT" (no
+ * are followed from mach_from (default step 0.05; reached from 1/64 of the
+ * density; a step halved where a branch's vector decorrelates or two
+ * branches meet; a branch that becomes static ends); the first whose
+ * damping Re p turns positive is refined to tol. res->code is "PB" or "PT" (no
  * coalescence classification), res->nsolves the number of exact load
  * evaluations. Flutter only: a branch that becomes static (divergence) is
  * the business of aeroel_divergence. */
@@ -9597,10 +9599,45 @@ static int aeroel__pk_root(const aeroel_aeroelastic *ae, const aeroel_flow *f, a
             if (!aeroel__finite(p->re) || !aeroel__finite(p->im)) return AEROEL_ERR_NOCONV;
             if (fabs(dp.re) + fabs(dp.im) <= tolp) break;
         }
-        if (fabs(fabs(p->im) - wprev) <= 1e-10 * (fabs(p->im) + fabs(p->re))) return AEROEL_OK;
+        if (fabs(fabs(p->im) - wprev) <= 1e-10 * (fabs(p->im) + fabs(p->re))) {
+            /* T has p only as p^2: -p is a root too. Below the real axis it is
+               the mirror of a root above it (negative frequency, loads of
+               positive frequency), growing where that one decays: the root
+               is the one with Im p >= 0 (a bending branch of the Table 5
+               wing landed on the mirror of its neighbour and read as
+               flutter) */
+            if (p->im < 0.0) { p->re = -p->re; p->im = -p->im; }
+            return AEROEL_OK;
+        }
         wprev = fabs(p->im);
     }
     return AEROEL_ERR_NOCONV;
+}
+
+/* Whether branch j's new root (pb, xb) plainly continues its last one (ps,
+ * xs): its vector correlates with the last one by at least 0.5 (|x^H y|^2 /
+ * |x|^2 |y|^2), and no other branch has newly landed on the same root
+ * (1e-6) */
+#define AEROEL__PK_HALVINGS 5
+static int aeroel__pk_plain(int nd, const aeroel__cx *ps, const aeroel__cx *xs, const aeroel__cx *pb,
+                            const aeroel__cx *xb, int j, double omega0)
+{
+    const aeroel__cx *x = xs + (size_t)j * (size_t)nd, *y = xb + (size_t)j * (size_t)nd;
+    double re = 0.0, im = 0.0, xx = 0.0, yy = 0.0;
+    int i;
+    (void)omega0;
+    for (i = 0; i < nd; i++) {
+        re += x[i].re * y[i].re + x[i].im * y[i].im;
+        im += x[i].re * y[i].im - x[i].im * y[i].re;
+        xx += x[i].re * x[i].re + x[i].im * x[i].im;
+        yy += y[i].re * y[i].re + y[i].im * y[i].im;
+    }
+    if (!(re * re + im * im >= 0.5 * xx * yy)) return 0;
+    for (i = 0; i < j; i++)      /* a new coincidence (an old one stays: halving cannot part it) */
+        if (hypot(pb[i].re - pb[j].re, pb[i].im - pb[j].im) <= 1e-6 * hypot(pb[j].re, pb[j].im) &&
+            !(hypot(ps[i].re - ps[j].re, ps[i].im - ps[j].im) <= 1e-6 * hypot(ps[j].re, ps[j].im)))
+            return 0;
+    return 1;
 }
 
 static int aeroel__flutter_pk(aeroel_aeroelastic *ae, double density, double speed_of_sound,
@@ -9611,8 +9648,8 @@ static int aeroel__flutter_pk(aeroel_aeroelastic *ae, double density, double spe
     aeroel_flow f;
     aeroel_modes md;
     aeroel__cx *mem, *xb, *xs, *work, pb[NB], ps[NB];
-    double mprev, m;
-    int nd, nb, s_, i, j, k, found = -1;
+    double mprev, m, h, omega0[NB], un;
+    int nd, nb, s_, i, j, k, found = -1, dead[NB], deads[NB];
     if (!res) return aeroel__need_ptr(ae ? &ae->error : NULL, res, "res");
     memset(res, 0, sizeof *res);
     aeroel__set_code(res->code, "-");
@@ -9641,30 +9678,92 @@ static int aeroel__flutter_pk(aeroel_aeroelastic *ae, double density, double spe
     if (!mem) { aeroel_modes_free(&md); return AEROEL_ERR_NOMEM; }
     xb = mem; xs = xb + (size_t)NB * (size_t)nd; work = xs + (size_t)NB * (size_t)nd;
     /* the branches start from the natural modes in vacuo */
+    un = speed_of_sound * cos(ae->wing.sweep_deg * AEROEL__PI / 180.0);   /* U_n per unit M */
+    for (j = 0; j < NB; j++) dead[j] = deads[j] = 0;
     for (j = 0; j < nb; j++) {
+        omega0[j] = md.omega[j];
         pb[j] = aeroel__cxv(0.0, md.omega[j]);
         for (i = 0; i < nd; i++) xb[(size_t)j * (size_t)nd + (size_t)i] = aeroel__cxv(md.shapes[(size_t)i * (size_t)md.count + (size_t)j], 0.0);
     }
     aeroel_modes_free(&md);
+    /* the lead-in at mach_from, in density: from 1/64 of it (nearly in
+       vacuo) up, doubling, so that each branch leaves its natural mode
+       gently; in one leap a torsion branch of the Table 5 wing (131.9
+       rad/s) landed on the next bending mode's root (153.6 rad/s) and was
+       never followed */
+    f.mach = sr.mach_from;
+    memcpy(ps, pb, sizeof pb);              /* in vacuo */
+    memcpy(xs, xb, sizeof(aeroel__cx) * (size_t)nb * (size_t)nd);
+    for (i = 6; i >= 1; i--) {
+        f.density = ldexp(density, -i);
+        for (j = 0; j < nb; j++) {
+            s_ = aeroel__pk_root(ae, &f, &pb[j], xb + (size_t)j * (size_t)nd, work, &res->nsolves);
+            if (s_ == AEROEL_ERR_NOCONV) break;
+            if (s_ != AEROEL_OK) goto done;
+        }
+        if (s_ == AEROEL_ERR_NOCONV) {
+            /* a root running off already at a fraction of the density (a
+               wing unstable from the start): the first point starts from
+               the natural modes, as without the lead-in */
+            memcpy(pb, ps, sizeof pb);
+            memcpy(xb, xs, sizeof(aeroel__cx) * (size_t)nb * (size_t)nd);
+            s_ = AEROEL_OK;
+            break;
+        }
+    }
+    f.density = density;
     mprev = sr.mach_from;
-    for (k = 0; found < 0; k++) {
-        m = sr.mach_from + k * sr.step;
-        if (m > sr.mach_to) m = sr.mach_to;
-        f.mach = m;
+    /* the path: the points mach_from + k step; a step after which a branch
+       is not plainly its own continuation (aeroel__pk_plain) is undone and
+       halved, up to AEROEL__PK_HALVINGS times (TN-2121-like heavily damped
+       bending branches move fast and cross their neighbours: the Table 5
+       wing's first bending branch, in one step of 0.05, took its
+       neighbour's root and missed its own flutter at M 0.512) */
+    for (k = 0, h = sr.step, m = sr.mach_from; found < 0; ) {
+        double mt = k == 0 ? sr.mach_from : m + h, mgrid = sr.mach_from + k * sr.step;
+        int plain = 1;
+        if (k > 0 && mt > mgrid - 1e-12 * sr.step) mt = mgrid;   /* land on the grid */
+        if (mt > sr.mach_to) mt = sr.mach_to;
+        f.mach = mt;
         memcpy(ps, pb, sizeof pb);
         memcpy(xs, xb, sizeof(aeroel__cx) * (size_t)nb * (size_t)nd);
+        memcpy(deads, dead, sizeof dead);
         for (j = 0; j < nb; j++) {
-            if ((s_ = aeroel__pk_root(ae, &f, &pb[j], xb + (size_t)j * (size_t)nd, work, &res->nsolves)) != AEROEL_OK)
-                goto done;
-            if (pb[j].re > 1e-10 * (fabs(pb[j].re) + fabs(pb[j].im)) && fabs(pb[j].im) > 0.0 &&
+            if (dead[j]) continue;
+            s_ = aeroel__pk_root(ae, &f, &pb[j], xb + (size_t)j * (size_t)nd, work, &res->nsolves);
+            if (s_ == AEROEL_ERR_NOCONV && k > 0 && fabs(ps[j].im) * ae->wing.semichord < 0.05 * un * mt) {
+                /* a branch sinking to the real axis (k < 0.05): a static
+                   root, where the frequency iteration of p-k has nothing to
+                   settle on; divergence is aeroel_divergence's, so the
+                   branch ends here and the others go on */
+                dead[j] = 1;
+                pb[j] = aeroel__cxv(NAN, NAN);
+                s_ = AEROEL_OK;
+                continue;
+            }
+            if (s_ != AEROEL_OK) goto done;
+            if (k > 0 && !aeroel__pk_plain(nd, ps, xs, pb, xb, j, omega0[j])) plain = 0;
+        }
+        if (!plain && h > sr.step * (1.0 / (1 << AEROEL__PK_HALVINGS)) * 1.5) {
+            memcpy(pb, ps, sizeof pb);          /* undone, halved */
+            memcpy(xb, xs, sizeof(aeroel__cx) * (size_t)nb * (size_t)nd);
+            memcpy(dead, deads, sizeof dead);
+            h *= 0.5;
+            continue;
+        }
+        memcpy(deads, dead, sizeof dead);
+        for (j = 0; j < nb; j++)
+            if (!dead[j] && pb[j].re > 1e-10 * (fabs(pb[j].re) + fabs(pb[j].im)) && fabs(pb[j].im) > 0.0 &&
                 (found < 0 || pb[j].re > pb[found].re))
                 found = j;
-        }
+        if (k == 0 || mt == mgrid) { k++; h = sr.step; }
+        else if (2.0 * h <= sr.step) h *= 2.0;
+        m = mt;
         if (found >= 0 || m >= sr.mach_to) break;
         mprev = m;
     }
     if (found < 0) { res->type = AEROEL_STABLE; goto done; }
-    if (k == 0) {                      /* unstable at the start of the path */
+    if (m == sr.mach_from) {           /* unstable at the start of the path */
         res->mach = m;
         res->at_start = 1;
     } else {

@@ -501,6 +501,7 @@ static int cmd_flutter(const opts *o, const cli_wing *w, cli_model *m)
     aeroel_flow air;
     aeroel_search sr;
     aeroel_instability r;
+    double mdiv = INFINITY;
     int s;
     if (m->wing.model == AEROEL_AERO_NONE) {
         printf("type = none\nmach = inf\nspeed = inf\nfrequency = 0\nfrequency_hz = 0\nmode = -\n"
@@ -524,6 +525,10 @@ static int cmd_flutter(const opts *o, const cli_wing *w, cli_model *m)
     if (cli_aero_init(w, m, &ae)) return 1;
     air = cli_air(m->density, m->speed_of_sound);
     s = o->pk ? aeroel_flutter_pk(&ae, &air, &sr, &r) : aeroel_stability(&ae, &air, &sr, &r);
+    if (s == AEROEL_OK && o->pk) {   /* p-k is flutter only: the static root, if first, said */
+        double ud;
+        if (aeroel_divergence(&ae, &air, &mdiv, &ud) != AEROEL_OK) mdiv = INFINITY;
+    }
     if (s == AEROEL_OK && o->shape) s = write_shape(o->shape, &ae, m, &r);
     if (s == AEROEL_OK && o->svg) s = write_shape_svg(o->svg, &ae, m, &r, w->file);
     aeroel_aeroelastic_free(&ae);
@@ -538,8 +543,11 @@ static int cmd_flutter(const opts *o, const cli_wing *w, cli_model *m)
     printf("density = %.6g\nspeed_of_sound = %.6g\naero = %s\n", m->density, m->speed_of_sound,
            cli_aero_name(m->wing.model));
     printf("method = %s\n", o->pk ? "pk" : "state-space");
+    if (o->pk && mdiv >= sr.mach_from && mdiv <= sr.mach_to && (r.type == AEROEL_STABLE || mdiv < r.mach))
+        printf("note = p-k finds flutter only: static divergence comes first, at M = %.6g "
+               "('aeroel divergence')\n", mdiv);
     if (r.type == AEROEL_STABLE) {
-        printf("note = no instability for %g <= M <= %g\n", sr.mach_from, sr.mach_to);
+        printf("note = no %s for %g <= M <= %g\n", o->pk ? "flutter" : "instability", sr.mach_from, sr.mach_to);
         return 0;
     }
     {   /* what the result means: k, dynamic pressure, energy shares, the code in words */

@@ -639,6 +639,59 @@ static void test_vg_vs_search(int all)
     printf("   %d wings\n", n);
 }
 
+/* 7. the p-k method with the exact loads against the state-space search:
+ * the same flutter (1 % in M, 2 % in frequency: the finite-state loads'
+ * own error at flutter reduced frequencies; measured <= 0.44 % and 0.5 %),
+ * no flutter where the state space diverges first (p-k is flutter only),
+ * and never a static root (k < 1e-3) called flutter. The reproducers: the
+ * Table 5 wing at theta -20 deg, a -0.30, whose first bending branch took
+ * the mirror -p of its neighbour's root (T has p only as p^2) and read as
+ * flutter at M 0.412 and 0.0007 rad/s, then, once the mirror was removed,
+ * its neighbour's root in one step of 0.05, so that p-k found no flutter
+ * at all (the state space: 0.512); the Fig. 13 wing, whose torsion branch
+ * landed on the next bending root at the first point; TN-2121 wing 1,
+ * whose frequency iteration did not converge. make test: those and two
+ * more; rational-full: every uniform example wing. */
+static void test_pk_vs_state(int all)
+{
+    static const char *const few[] = {"table5_m20_a030", "table5_m70_a045", "tn2121_01", "goland", "table5"};
+    int iw, nw = all ? NWINGS : (int)(sizeof few / sizeof few[0]), n = 0;
+    double worst_m = 0.0, worst_f = 0.0;
+    TEST_GROUP(all ? "p-k with exact loads against the state space, every uniform example wing"
+                   : "p-k with exact loads against the state space, 5 example wings");
+    for (iw = 0; iw < nw; iw++) {
+        const char *name = all ? wing_files[iw] : few[iw];
+        rwing w;
+        aeroel_instability rs, rp;
+        int s;
+        if (rwing_open(&w, name, -1) != AEROEL_OK) { CHECK(0, "%s: open", name); continue; }
+        if (w.ae.varying || w.ae.wing.model == AEROEL_AERO_NONE) { rwing_close(&w); continue; }
+        CHECK_STATUS(aeroel_stability(&w.ae, FLOW(w.m.density, w.m.speed_of_sound), NULL, &rs), AEROEL_OK);
+        s = aeroel_flutter_pk(&w.ae, FLOW(w.m.density, w.m.speed_of_sound), NULL, &rp);
+        CHECK(s == AEROEL_OK, "%s: p-k status %d (%s)", name, s, w.ae.error.message);
+        if (s != AEROEL_OK) { rwing_close(&w); continue; }
+        n++;
+        if (rp.type == AEROEL_FLUTTER) {
+            double un = rp.speed * cos(w.m.wing.sweep_deg * 3.14159265358979323846 / 180.0);
+            CHECK(rp.frequency * w.m.wing.semichord >= 1e-3 * un, "%s: p-k flutter at k = %.3g (a static root)", name,
+                  rp.frequency * w.m.wing.semichord / un);
+        }
+        if (rs.type == AEROEL_FLUTTER) {
+            CHECK(rp.type == AEROEL_FLUTTER, "%s: p-k finds the state space's flutter (M %.5f)", name, rs.mach);
+            if (rp.type != AEROEL_FLUTTER) { rwing_close(&w); continue; }
+            CHECK_REL(rp.mach, rs.mach, 0.01, name);
+            CHECK_REL(rp.frequency, rs.frequency, 0.02, "flutter frequency");
+            if (fabs(rp.mach / rs.mach - 1.0) > worst_m) worst_m = fabs(rp.mach / rs.mach - 1.0);
+            if (fabs(rp.frequency / rs.frequency - 1.0) > worst_f) worst_f = fabs(rp.frequency / rs.frequency - 1.0);
+        } else {
+            CHECK(rp.type == AEROEL_STABLE || rp.mach > rs.mach, "%s: no p-k flutter before the state space's %s "
+                  "(p-k: M %.5f)", name, aeroel_instability_name(rs.type), rp.mach);
+        }
+        rwing_close(&w);
+    }
+    printf("   %d wings: p-k against the state space |dM/M| <= %.2g, |domega/omega| <= %.2g\n", n, worst_m, worst_f);
+}
+
 /* 5. M_f of the Fig. 13 wing does not depend on n: the crossing Re lambda = 0
  * itself, not a threshold (issue 12: to 1e-5 for n = 12 ... 32) */
 static void test_mf_convergence(void)
@@ -680,6 +733,7 @@ void test_rational(void)
     test_search_paths(0);
     test_mf_convergence();
     test_vg_vs_search(0);
+    test_pk_vs_state(0);
 }
 
 /* the two studies on every example wing (make sweep-check) */
@@ -688,4 +742,5 @@ void test_rational_full(void)
     test_every_eigenvalue(1);
     test_search_paths(1);
     test_vg_vs_search(1);
+    test_pk_vs_state(1);
 }
