@@ -139,9 +139,27 @@ static void bench_paths(void)
     aeroel_structure st;
     aeroel_aeroelastic ae;
     aeroel_instability rn, ro;
-    double tn, to, sn = 0.0, so = 0.0, fn = 0.0, fo = 0.0, dn = 0.0, dd = 0.0, worst = 0.0;
-    int i, nf = 0, nd = 0, solves_n = 0, solves_o = 0, lu = 0, fall = 0;
+    double tn, to, sn = 0.0, so = 0.0, fn = 0.0, fo = 0.0, dn = 0.0, dd = 0.0, worst = 0.0, teig = INFINITY;
+    int i, nf = 0, nd = 0, solves_n = 0, solves_o = 0, lu = 0, fall = 0, solves_f = 0, solves_d = 0;
     printf("default search on T against the full eigen-decompositions (same run, interleaved)\n");
+    /* one eigenvalue solve of A (state matrix and eigvals, as each solve of a
+       search): the smallest of 20, the floor of what a search's solves cost */
+    if (open_table5(-60.0, -0.4, 12, &sec, &st, &ae) == AEROEL_OK) {
+        int ns = ae.nstate;
+        double *A = (double *)malloc(sizeof(double) * (size_t)ns * (size_t)(ns + 2));
+        aeroel_flow f = {1.225, 340.0, 0.45};
+        if (A)
+            for (i = 0; i < 20; i++) {
+                double t0 = now();
+                if (aeroel_state_matrix(&ae, &f, A, ns) != AEROEL_OK ||
+                    aeroel_eigvals(ns, A, ns, A + (size_t)ns * (size_t)ns, A + (size_t)ns * (size_t)(ns + 1)) != AEROEL_OK)
+                    break;
+                if (now() - t0 < teig) teig = now() - t0;
+            }
+        free(A);
+        aeroel_aeroelastic_free(&ae);
+        aeroel_structure_free(&st);
+    }
     printf("  Fig. 5 wing (Table 5, a = -0.4, sweep 0, compressible, n = 12), 19 ply angles -90 ... 90:\n");
     for (i = 0; i <= 18; i++) {
         double th = -90.0 + 10.0 * i;
@@ -151,8 +169,8 @@ static void bench_paths(void)
             snprintf(what, sizeof what, "theta %4.0f", th);
             report(what, tn, to, &rn, &ro);
             sn += tn; so += to;
-            if (rn.type == AEROEL_FLUTTER) { fn += tn; fo += to; nf++; }
-            else if (rn.type == AEROEL_DIVERGENCE) { dn += tn; dd += to; nd++; }
+            if (rn.type == AEROEL_FLUTTER) { fn += tn; fo += to; nf++; solves_f += rn.nsolves; }
+            else if (rn.type == AEROEL_DIVERGENCE) { dn += tn; dd += to; nd++; solves_d += rn.nsolves; }
             solves_n += rn.nsolves; solves_o += ro.nsolves + ro.nclassify; lu += rn.nrational;
             if (!(rn.path & 1)) fall++;
             if (rn.type != AEROEL_STABLE && fabs(rn.mach - ro.mach) > worst) worst = fabs(rn.mach - ro.mach);
@@ -164,6 +182,14 @@ static void bench_paths(void)
            "per boundary %.1f solves + %.0f LU of T against %.1f solves and decompositions; %d fallbacks; "
            "largest |dM| %.2g\n", sn, so, so / sn, nf, nf ? fo / fn : 0.0, nd, nd ? dd / dn : 0.0,
            solves_n / 19.0, lu / 19.0, solves_o / 19.0, fall, worst);
+    /* the floor: the eigenvalue solves of A the coarse sweep and the check
+       at the stable end make, at the fastest single solve's cost */
+    if (teig < INFINITY)
+        printf("  the eigenvalue solves of A on T (%.2f ms each, state matrix included, the smallest of 20): "
+               "%.0f %% of the search on T (flutter %.1f solves, %.0f %%; divergence %.1f solves, %.0f %%)\n",
+               1e3 * teig, 100.0 * solves_n * teig / sn, nf ? (double)solves_f / nf : 0.0,
+               nf ? 100.0 * solves_f * teig / fn : 0.0, nd ? (double)solves_d / nd : 0.0,
+               nd ? 100.0 * solves_d * teig / dn : 0.0);
     if (open_table5(-70.0, -0.45, 12, &sec, &st, &ae) == AEROEL_OK) {
         if (search_pair(&ae, 1.225, 340.0, &tn, &to, &rn, &ro) == AEROEL_OK)
             report("Fig. 13 wing (theta -70, a -0.45)", tn, to, &rn, &ro);

@@ -72,7 +72,8 @@ static void one(const char *what, bwing *u, int n, const double *x, const aeroel
                        *p2 = (aeroel_sweep_point *)malloc(sizeof *pt * (size_t)n);
     aeroel_error e;
     double ts, t2, ti = 0.0, dmax = 0.0, t0;
-    int k, s, warm = 0, sw = 0, newton = 0, diff = 0, full2 = 0, lu = 0;
+    double teig = INFINITY;
+    int k, s, warm = 0, sw = 0, newton = 0, diff = 0, full2 = 0, lu = 0, solves = 0;
     o.build = build; o.user = u; o.search = sr;
     t0 = now();
     s = aeroel_sweep(&o, n, x, pt, &e);
@@ -104,12 +105,30 @@ static void one(const char *what, bwing *u, int n, const double *x, const aeroel
         newton += pt[k].why == AEROEL_SWEEP_WHY_NEWTON;
         full2 += p2[k].found == AEROEL_SWEEP_FULL;
         if (pt[k].found == AEROEL_SWEEP_WARM) lu += pt[k].res.nrational;
+        solves += pt[k].res.nsolves;
+        if (k == 0) {   /* one eigenvalue solve of A (state matrix and eigvals), the smallest of 10 */
+            int ns = ae->nstate, j;
+            double *A = (double *)malloc(sizeof(double) * (size_t)ns * (size_t)(ns + 2));
+            aeroel_flow fa = f;
+            fa.mach = 0.45;
+            for (j = 0; A && j < 10; j++) {
+                t0 = now();
+                if (aeroel_state_matrix(ae, &fa, A, ns) != AEROEL_OK ||
+                    aeroel_eigvals(ns, A, ns, A + (size_t)ns * (size_t)ns, A + (size_t)ns * (size_t)(ns + 1)) != AEROEL_OK)
+                    break;
+                if (now() - t0 < teig) teig = now() - t0;
+            }
+            free(A);
+        }
     }
     bwing_free(u);
     printf("  %-44s sweep %6.3f s (%3d warm, %2d full: %d on a switch test, %d where Newton declined; %.0f LU of T "
            "per warm point)\n", what, ts, warm, n - warm, sw, newton, warm ? (double)lu / warm : 0.0);
     printf("  %-44s sweep, full searches only where needed (%2d) %6.3f s; independent searches %6.2f s: %.1fx, %.1fx; "
            "largest |dM| %.2g, %d points of another type or code\n", "", full2, t2, ti, ti / ts, ti / t2, dmax, diff);
+    if (teig < INFINITY)   /* the floor the full searches set: their solves of A */
+        printf("  %-44s eigenvalue solves of A in the sweep %d (%.2f ms each, the smallest of 10): at least %.3f s, "
+               "%.0f %% of it\n", "", solves, 1e3 * teig, solves * teig, 100.0 * solves * teig / ts);
     free(pt);
     free(p2);
 }
