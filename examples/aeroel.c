@@ -203,7 +203,9 @@ static void help_command(const char *cmd)
                "          1 %% of the length)\n"
                "DT defaults to the smaller of T/2000 and 1/(2 |lambda|max) of A; at most\n"
                "5000 rows are printed (evenly decimated).\n"
-               "Look for: decaying oscillation below the flutter Mach, growth above it.\n", prog);
+               "Look for: decaying oscillation below the flutter Mach, growth above it.\n"
+               "A small fast ripple that decays slowly is real: the model's higher modes,\n"
+               "excited by the static start shape; it moves with the number of functions.\n", prog);
     else {
         fprintf(stderr, "%s: unknown command '%s' (try %s --help)\n", prog, cli_show(cmd), prog);
         exit(2);
