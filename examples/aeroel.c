@@ -907,6 +907,7 @@ static int cmd_vg(const opts *o, const cli_wing *w, cli_model *m)
     int n = o->has_steps ? o->steps : 18, nk = o->has_modes ? o->modes : 6, i, k, s;
     if ((s = check_mach("--from", m0, m->wing.model)) || (s = check_mach("--to", m1, m->wing.model))) return s;
     if (m1 < m0) return usage("--to must not be below --from%s", "");
+    if (n < 1) return usage("--steps must be at least 1%s", "");
     if (n == 1 && m1 != m0) return usage("--steps 1 needs --from equal to --to%s", "");
     if (n > 1 && m1 == m0) return usage("--from equal to --to needs --steps 1%s", "");
     if (nk > m->st.ndof) nk = m->st.ndof;
