@@ -7370,6 +7370,38 @@ static double aeroel__eig_residual(int n, const double *a, const double *wr, con
     return sqrt(res);
 }
 
+/* The residuals |A x - lambda x| of all eigenpairs of (wr, wi, v) into
+ * res (a pair's in both its entries), as aeroel__eig_residual: R = A V by
+ * a matrix product into r (n x n), then each row's contributions added to
+ * the columns' sums. ws: AEROEL__GEMM_WS doubles. */
+static void aeroel__eig_resid_all(int n, const double *a, const double *wr, const double *wi,
+                                  const double *v, int ldv, double *r, double *res, double *ws)
+{
+    size_t nn = (size_t)n * (size_t)n, i;
+    int j, k;
+    for (i = 0; i < nn; i++) r[i] = 0.0;
+    aeroel__gemm(n, n, n, 1.0, a, n, 1, v, ldv, 1, r, n, ws);
+    for (j = 0; j < n; j++) res[j] = 0.0;
+    for (k = 0; k < n; k++) {
+        const double *vk = v + (size_t)k * (size_t)ldv, *rk = r + (size_t)k * (size_t)n;
+        for (j = 0; j < n; j++) {
+            if (wi[j] != 0.0 && j + 1 < n) {
+                double rr = rk[j] - (wr[j] * vk[j] - wi[j] * vk[j + 1]);
+                double ri = rk[j + 1] - (wr[j] * vk[j + 1] + wi[j] * vk[j]);
+                res[j] += rr * rr + ri * ri;
+                j++;
+            } else {
+                double rr = rk[j] - wr[j] * vk[j];
+                res[j] += rr * rr;
+            }
+        }
+    }
+    for (j = 0; j < n; j++) {
+        res[j] = sqrt(res[j]);
+        if (wi[j] != 0.0 && j + 1 < n) { res[j + 1] = res[j]; j++; }
+    }
+}
+
 AEROEL_DEF int aeroel_eigvals(int n, double *a, int lda, double *wr, double *wi)
 {
     return aeroel__eigvals_al(NULL, n, a, lda, wr, wi);
@@ -7378,18 +7410,19 @@ AEROEL_DEF int aeroel_eigvals(int n, double *a, int lda, double *wr, double *wi)
 static int aeroel__eig_al(const aeroel_allocator *al, int n, const double *a, int lda, double *wr,
                           double *wi, double *v, int ldv)
 {
-    double *h, *hs, *ws, *v2 = NULL, tol;
+    double *h, *hs, *ws, *res, *v2 = NULL, tol;
     int *perm, i, j, st, e, bad = 0;
     size_t nn;
     if (!a || !wr || !wi || !v) return AEROEL_ERR_NULL;
     if (ldv < n) return AEROEL_ERR_SIZE;
     if ((st = aeroel__eig_check(n, a, lda)) != AEROEL_OK) return st;
     nn = (size_t)n * (size_t)n;
-    h = (double *)aeroel__alloc(al, sizeof(double) * (2 * nn + 2 * (size_t)n + aeroel__eig_ws(n)));
+    h = (double *)aeroel__alloc(al, sizeof(double) * (2 * nn + 3 * (size_t)n + aeroel__eig_ws(n)));
     perm = (int *)aeroel__alloc(al, sizeof(int) * (size_t)n);
     if (!h || !perm) { if (h) aeroel__free(al, h); if (perm) aeroel__free(al, perm); return AEROEL_ERR_NOMEM; }
     hs = h + nn;
-    ws = hs + nn;
+    res = hs + nn;
+    ws = res + n;
     /* always to max|a| ~ 1: the back-substitution's overflow guards then
        hold for defective eigenvalues too (it once returned NaN vectors for a
        nilpotent matrix with an entry of 1e60) */
@@ -7409,14 +7442,26 @@ static int aeroel__eig_al(const aeroel_allocator *al, int n, const double *a, in
      * the accurate eigenvalue on the unbalanced matrix recompute it (a
      * backward-stable solve: residual ~ eps max|a|); kept if better. */
     tol = 1e-10 * n;
-    /* The check costs 2 n^3 flops (a fifth of the solve at n = 800), and it
-     * is always made: a bound from the balancing, kappa(D) ||B||_F, once let
-     * it be skipped, but the vectors of back substitution through D carry
-     * no such guarantee (a fuzzed 8 x 8 matrix with subnormal couplings:
-     * residual 0.29 max|a| for a simple, well separated eigenvalue) */
-    for (j = 0; st == AEROEL_OK && j < n; j++) {
-        if (aeroel__eig_residual(n, hs, wr, wi, v, ldv, j) > tol) bad++;
-        if (wi[j] != 0.0) j++;
+    /* The check costs 2 n^3 flops, and it is always made: a bound from the
+     * balancing, kappa(D) ||B||_F, once let it be skipped, but the vectors
+     * of back substitution through D carry no such guarantee (a fuzzed
+     * 8 x 8 matrix with subnormal couplings: residual 0.29 max|a| for a
+     * simple, well separated eigenvalue). Above AEROEL__HESS_NX + 1 rows
+     * A V is one matrix product into h (free now), the residuals of all
+     * columns then summed row by row (aeroel__eig_resid_all). */
+    if (st == AEROEL_OK) {
+        if (n - 1 > AEROEL__HESS_NX) {
+            aeroel__eig_resid_all(n, hs, wr, wi, v, ldv, h, res, ws);
+        } else {
+            for (j = 0; j < n; j++) {
+                res[j] = aeroel__eig_residual(n, hs, wr, wi, v, ldv, j);
+                if (wi[j] != 0.0 && j + 1 < n) { res[j + 1] = res[j]; j++; }
+            }
+        }
+        for (j = 0; j < n; j++) {
+            if (res[j] > tol) bad++;
+            if (wi[j] != 0.0 && j + 1 < n) j++;
+        }
     }
     if (st == AEROEL_OK && bad) {
         aeroel__cx *T = (aeroel__cx *)aeroel__alloc(al, sizeof(aeroel__cx) * (nn + (size_t)n));
@@ -7425,7 +7470,7 @@ static int aeroel__eig_al(const aeroel_allocator *al, int n, const double *a, in
         if (!v2) { aeroel__free(al, T); st = AEROEL_ERR_NOMEM; goto done; }
         for (j = 0; j < n; j++) {
             int w = wi[j] != 0.0 ? 2 : 1, it, k;
-            double r1 = aeroel__eig_residual(n, hs, wr, wi, v, ldv, j);
+            double r1 = res[j];
             const double shift = AEROEL__EPS;
             for (it = 0; it < 2 && r1 > tol; it++) {
                 aeroel__cx *x = T + nn;
