@@ -664,6 +664,48 @@ static void test_wings(void)
            "residuals <= %.2e n eps\n", nmin, nmax, dworst, worst, rworst);
 }
 
+/* aeroel_eig's residual check above the crossover (aeroel__eig_resid_all,
+ * one product A V) against the column-by-column one (aeroel__eig_residual)
+ * on the eigenpairs of an aero matrix, v with padding (ldv > n), and two
+ * pairs spoilt (a real and a complex one: residual ~ 1e-3) so that the
+ * check must see them. The two sum in other orders: they agree to ~ n eps
+ * max|a| |v| absolutely (1e-13 here) */
+static void test_resid_all(void)
+{
+    enum { RN = 150, RLD = 157 };
+    static double a[RN * RN], v[RN * RLD], r[RN * RN], ws[AEROEL__GEMM_WS];
+    double wr[RN], wi[RN], res[RN], d = 0.0, big = 0.0;
+    int j, jr = -1, jc = -1;
+    TEST_GROUP("eig, the residual check by one product A V against column by column");
+    bseed = 4242;
+    make_aero(50, 50, a);
+    CHECK_STATUS(aeroel_eig(RN, a, RN, wr, wi, v, RLD), AEROEL_OK);
+    for (j = 0; j < RN; j++) {   /* spoil the first real and the first complex vector */
+        if (wi[j] == 0.0 && jr < 0) jr = j;
+        if (wi[j] != 0.0 && jc < 0) jc = j;
+        if (wi[j] != 0.0) j++;
+    }
+    CHECK(jr >= 0 && jc >= 0, "resid: a real and a complex eigenvalue (%d, %d)", jr, jc);
+    if (jr < 0 || jc < 0) return;
+    v[5 * RLD + jr] += 1e-3;
+    v[7 * RLD + jc + 1] -= 1e-3;
+    aeroel__eig_resid_all(RN, a, wr, wi, v, RLD, r, res, ws);
+    for (j = 0; j < RN; j++) {
+        double rj = aeroel__eig_residual(RN, a, wr, wi, v, RLD, j);
+        if (fabs(rj - res[j]) > d) d = fabs(rj - res[j]);
+        if (j != jr && j != jc && j != jc + 1 && res[j] > big) big = res[j];
+        if (wi[j] != 0.0) {
+            CHECK(res[j + 1] == res[j], "resid: pair %d has one residual", j);
+            j++;
+        }
+    }
+    CHECK(d <= 1e-13, "resid: product and column-wise residuals differ by %.3g", d);
+    CHECK(res[jr] > 1e-4 && res[jc] > 1e-4, "resid: spoilt vectors seen (%.3g, %.3g)", res[jr], res[jc]);
+    CHECK(big < 1e-12, "resid: the other residuals %.3g", big);
+    printf("   n = %d: product vs column-wise %.2e; spoilt %.2e %.2e, others <= %.2e\n", RN, d, res[jr],
+           res[jc], big);
+}
+
 int main(void)
 {
     static double a[BN * BN], d[BN * BN];
@@ -723,6 +765,7 @@ int main(void)
     make_aero(110, 80, a);
     known("aero", 300, a, NULL, NULL, 0.0);
 
+    test_resid_all();
     test_multishift();
     test_wings();
 
