@@ -6703,19 +6703,23 @@ static int aeroel__aed(int n, double *h, int ldh, int ktop, int kbot, int nw, in
  * only add flops. ws: aeroel__qr_sweep_ws(nsh) doubles. */
 #define AEROEL__QRSWEEP_NSTEP(nb) (3 * (nb) > 24 ? 3 * (nb) : 24)
 #define AEROEL__QRSWEEP_NC 96
+/* the window's width: at most nstep + 3 (nb - 1) + 5 columns */
+#define AEROEL__QRSWEEP_WW(nb) (AEROEL__QRSWEEP_NSTEP(nb) + 3 * (nb) + 5)
 static size_t aeroel__qr_sweep_ws(int nsh)
 {
-    return 4 * (size_t)(nsh / 2) * (size_t)AEROEL__QRSWEEP_NSTEP(nsh / 2);
+    return 4 * (size_t)(nsh / 2) * (size_t)AEROEL__QRSWEEP_NSTEP(nsh / 2) +
+           (size_t)AEROEL__QRSWEEP_WW(nsh / 2) * AEROEL__QRSWEEP_NC;
 }
 
 /* the recorded reflectors rf[4 q ..]: first row, v2, v3 (0 for a 2-row
- * one), tau; applied in order to columns c0..c1 of the rows of a (lda) */
-static void aeroel__refl_seq_left(int nq, const double *rf, double *a, int lda, int c0, int c1)
+ * one), tau; applied in order to columns c0..c1 of the rows of a (lda),
+ * row f[0] - roff for a reflector of first row f[0] */
+static void aeroel__refl_seq_left(int nq, const double *rf, double *a, int lda, int roff, int c0, int c1)
 {
     int q;
     for (q = 0; q < nq; q++) {
         const double *f = rf + 4 * (size_t)q;
-        int r = (int)f[0];
+        int r = (int)f[0] - roff;
         double *r0 = a + (size_t)r * (size_t)lda, *r1 = r0 + lda;
         if (f[2] != 0.0)
             aeroel__refl3_rows(r0, r1, r1 + lda, c0, c1, f[1], f[2], f[3], f[3] * f[1], f[3] * f[2]);
@@ -6729,7 +6733,8 @@ static void aeroel__qr_sweep(int n, double *h, int ldh, int ktop, int kbot, int 
 {
     const int nb = nsh / 2, nstep = AEROEL__QRSWEEP_NSTEP(nb), slast = kbot - ktop - 1 + 3 * (nb - 1);
     const int i1 = wantt ? 0 : ktop, i2 = wantt ? n - 1 : kbot;
-    int s0, s, b, j, q, nq;
+    double *buf = rf + 4 * (size_t)nb * (size_t)nstep;
+    int s0, s, b, j, nq;
 #define AEROEL__H(i, j) h[(size_t)(i) * (size_t)ldh + (size_t)(j)]
     for (s0 = 0; s0 <= slast; s0 += nstep) {
         int s1 = s0 + nstep - 1 < slast ? s0 + nstep - 1 : slast;
@@ -6799,31 +6804,29 @@ static void aeroel__qr_sweep(int n, double *h, int ldh, int ktop, int kbot, int 
                 nq++;
             }
         }
-        /* the rows i1..kw0-1 from the right, one row at a time */
-        for (j = i1; j < kw0; j++) {
-            double *p = &AEROEL__H(j, 0);
-            for (q = 0; q < nq; q++) {
-                const double *f = rf + 4 * (size_t)q;
-                int c = (int)f[0];
-                if (f[2] != 0.0) {
-                    double sum = p[c] + f[1] * p[c + 1] + f[2] * p[c + 2];
-                    p[c] -= sum * f[3];
-                    p[c + 1] -= sum * f[3] * f[1];
-                    p[c + 2] -= sum * f[3] * f[2];
-                } else {
-                    double sum = p[c] + f[1] * p[c + 1];
-                    p[c] -= sum * f[3];
-                    p[c + 1] -= sum * f[3] * f[1];
-                }
+        /* the rows i1..kw0-1 from the right, AEROEL__QRSWEEP_NC rows at a
+         * time: their columns kw0..kw1 copied transposed into buf, so
+         * that the reflectors act on contiguous rows there as from the
+         * left (the same operations in the same order as row by row) */
+        for (j = i1; j < kw0; j += AEROEL__QRSWEEP_NC) {
+            int nr = kw0 - j < AEROEL__QRSWEEP_NC ? kw0 - j : AEROEL__QRSWEEP_NC, wc = kw1 - kw0 + 1, r, c;
+            for (r = 0; r < nr; r++) {
+                const double *p = &AEROEL__H(j + r, kw0);
+                for (c = 0; c < wc; c++) buf[(size_t)c * (size_t)nr + (size_t)r] = p[c];
+            }
+            aeroel__refl_seq_left(nq, rf, buf, nr, kw0, 0, nr - 1);
+            for (r = 0; r < nr; r++) {
+                double *p = &AEROEL__H(j + r, kw0);
+                for (c = 0; c < wc; c++) p[c] = buf[(size_t)c * (size_t)nr + (size_t)r];
             }
         }
         /* columns kw1+1..i2 of H and zlo..zhi of Z^T from the left, in
          * blocks */
         for (j = kw1 + 1; j <= i2; j += AEROEL__QRSWEEP_NC)
-            aeroel__refl_seq_left(nq, rf, h, ldh, j, j + AEROEL__QRSWEEP_NC - 1 < i2 ? j + AEROEL__QRSWEEP_NC - 1 : i2);
+            aeroel__refl_seq_left(nq, rf, h, ldh, 0, j, j + AEROEL__QRSWEEP_NC - 1 < i2 ? j + AEROEL__QRSWEEP_NC - 1 : i2);
         if (z)
             for (j = zlo; j <= zhi; j += AEROEL__QRSWEEP_NC)
-                aeroel__refl_seq_left(nq, rf, z, ldz, j, j + AEROEL__QRSWEEP_NC - 1 < zhi ? j + AEROEL__QRSWEEP_NC - 1 : zhi);
+                aeroel__refl_seq_left(nq, rf, z, ldz, 0, j, j + AEROEL__QRSWEEP_NC - 1 < zhi ? j + AEROEL__QRSWEEP_NC - 1 : zhi);
     }
 #undef AEROEL__H
 }
