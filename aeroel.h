@@ -5377,6 +5377,26 @@ static void aeroel__axpy_2(int m, double a0, double a1, const double *x,
     }
 }
 
+/* The partial sums of (x0 . y, x1 . y) into acc[0..3] (x0 . y = acc[0] +
+ * acc[1], x1 . y = acc[2] + acc[3], the same sums as aeroel__dot2). Ending
+ * in a group of stores to memory the caller owns (not in a local sum) is
+ * what makes gcc -O2 pair the lanes into SIMD operations; acc must not be
+ * a local array (it would be promoted to scalars). */
+static void aeroel__dot2v(int m, const double *x0, const double *x1, const double *y, double *acc)
+{
+    double s0 = 0.0, s1 = 0.0, r0 = 0.0, r1 = 0.0;
+    int i;
+    for (i = 0; i + 1 < m; i += 2) {
+        double y0 = y[i], y1 = y[i + 1];
+        s0 += x0[i] * y0;
+        s1 += x0[i + 1] * y1;
+        r0 += x1[i] * y0;
+        r1 += x1[i + 1] * y1;
+    }
+    acc[0] = s0; acc[1] = s1; acc[2] = r0; acc[3] = r1;
+    if (m % 2) { acc[0] += x0[m - 1] * y[m - 1]; acc[2] += x1[m - 1] * y[m - 1]; }
+}
+
 /* (x0 . y, x1 . y) */
 static void aeroel__dot2(int m, const double *x0, const double *x1,
                          const double *y, double *d0, double *d1)
@@ -5743,10 +5763,10 @@ static void aeroel__hessenberg(int n, double *a, int lda, int lo, int hi,
             /* Y(k+1:hi, j) = t (A(k+1:hi, c+1:hi) v - Y(k+1:hi, 0:j-1) V^T v) with
              * the trailing columns not yet updated, as Y = A V T needs */
             for (r = k + 1; r + 1 <= hi; r += 2) {
-                double d0, d1;
-                aeroel__dot2(hi - c, &AEROEL__A(r, c + 1), &AEROEL__A(r + 1, c + 1), vj + j, &d0, &d1);
-                Y[(size_t)r * (size_t)nb + (size_t)j] = d0;
-                Y[(size_t)(r + 1) * (size_t)nb + (size_t)j] = d1;
+                double *acc = pack;   /* free between the products */
+                aeroel__dot2v(hi - c, &AEROEL__A(r, c + 1), &AEROEL__A(r + 1, c + 1), vj + j, acc);
+                Y[(size_t)r * (size_t)nb + (size_t)j] = acc[0] + acc[1];
+                Y[(size_t)(r + 1) * (size_t)nb + (size_t)j] = acc[2] + acc[3];
             }
             if (r <= hi) Y[(size_t)r * (size_t)nb + (size_t)j] = aeroel__dot(hi - c, &AEROEL__A(r, c + 1), vj + j);
             for (i = 0; i < j; i++) W[i] = aeroel__dot(m - j, Vt + (size_t)i * (size_t)m + j, vj + j);
