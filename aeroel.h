@@ -6723,28 +6723,65 @@ static int aeroel__aed(int n, double *h, int ldh, int ktop, int kbot, int nw, in
  * only add flops. ws: aeroel__qr_sweep_ws(nsh) doubles. */
 #define AEROEL__QRSWEEP_NSTEP(nb) (3 * (nb) > 24 ? 3 * (nb) : 24)
 #define AEROEL__QRSWEEP_NC 96
+/* doubles per recorded reflector; the most shifts of a sweep */
+#define AEROEL__RF 5
+#define AEROEL__MSQR_NSHMAX 64
 /* the window's width: at most nstep + 3 (nb - 1) + 5 columns */
 #define AEROEL__QRSWEEP_WW(nb) (AEROEL__QRSWEEP_NSTEP(nb) + 3 * (nb) + 5)
 static size_t aeroel__qr_sweep_ws(int nsh)
 {
-    return 4 * (size_t)(nsh / 2) * (size_t)AEROEL__QRSWEEP_NSTEP(nsh / 2) +
+    return 2 * AEROEL__RF * (size_t)(nsh / 2) * (size_t)AEROEL__QRSWEEP_NSTEP(nsh / 2) +
            (size_t)AEROEL__QRSWEEP_WW(nsh / 2) * AEROEL__QRSWEEP_NC;
 }
 
-/* the recorded reflectors rf[4 q ..]: first row, v2, v3 (0 for a 2-row
- * one), tau; applied in order to columns c0..c1 of the rows of a (lda),
- * row f[0] - roff for a reflector of first row f[0] */
+/* Two 3-row reflectors in succession, the second one row lower (rows
+ * r0..r2, then r1..r3; f, g as the records below), over columns j0..j1:
+ * each entry gets the same operations in the same order as by two calls
+ * of aeroel__refl3_rows, with a third fewer loads and stores. */
+static void aeroel__refl3x2_rows(double *r0, double *r1, double *r2, double *r3, int j0, int j1,
+                                 const double *f, const double *g)
+{
+    const double v2 = f[1], v3 = f[2], t1 = f[3], t2 = f[3] * f[1], t3 = f[3] * f[2];
+    const double w2 = g[1], w3 = g[2], u1 = g[3], u2 = g[3] * g[1], u3 = g[3] * g[2];
+    int j;
+    for (j = j0; j < j1; j += 2) {
+        double a0 = r0[j], a1 = r0[j + 1], b0 = r1[j], b1 = r1[j + 1];
+        double c0 = r2[j], c1 = r2[j + 1], d0 = r3[j], d1 = r3[j + 1];
+        double s0 = a0 + v2 * b0 + v3 * c0, s1 = a1 + v2 * b1 + v3 * c1, q0, q1;
+        a0 -= s0 * t1; a1 -= s1 * t1;
+        b0 -= s0 * t2; b1 -= s1 * t2;
+        c0 -= s0 * t3; c1 -= s1 * t3;
+        q0 = b0 + w2 * c0 + w3 * d0; q1 = b1 + w2 * c1 + w3 * d1;
+        r0[j] = a0; r0[j + 1] = a1;
+        r1[j] = b0 - q0 * u1; r1[j + 1] = b1 - q1 * u1;
+        r2[j] = c0 - q0 * u2; r2[j + 1] = c1 - q1 * u2;
+        r3[j] = d0 - q0 * u3; r3[j + 1] = d1 - q1 * u3;
+    }
+    if (j == j1) {
+        aeroel__refl3_rows(r0, r1, r2, j, j, v2, v3, t1, t2, t3);
+        aeroel__refl3_rows(r1, r2, r3, j, j, w2, w3, u1, u2, u3);
+    }
+}
+
+/* the recorded reflectors rf[AEROEL__RF q ..]: first row, v2, v3 (0 for a
+ * 2-row one), tau, bulge; applied in order to columns c0..c1 of the rows
+ * of a (lda), row f[0] - roff for a reflector of first row f[0]; two
+ * successive 3-row ones of a bulge (rows r, r + 1) at once */
 static void aeroel__refl_seq_left(int nq, const double *rf, double *a, int lda, int roff, int c0, int c1)
 {
     int q;
     for (q = 0; q < nq; q++) {
-        const double *f = rf + 4 * (size_t)q;
+        const double *f = rf + AEROEL__RF * (size_t)q;
         int r = (int)f[0] - roff;
         double *r0 = a + (size_t)r * (size_t)lda, *r1 = r0 + lda;
-        if (f[2] != 0.0)
+        if (f[2] != 0.0 && q + 1 < nq && f[AEROEL__RF] == f[0] + 1.0 && f[AEROEL__RF + 2] != 0.0) {
+            aeroel__refl3x2_rows(r0, r1, r1 + lda, r1 + 2 * (size_t)lda, c0, c1, f, f + AEROEL__RF);
+            q++;
+        } else if (f[2] != 0.0) {
             aeroel__refl3_rows(r0, r1, r1 + lda, c0, c1, f[1], f[2], f[3], f[3] * f[1], f[3] * f[2]);
-        else
+        } else {
             aeroel__refl2_rows(r0, r1, c0, c1, f[1], f[3], f[3] * f[1]);
+        }
     }
 }
 
@@ -6753,7 +6790,7 @@ static void aeroel__qr_sweep(int n, double *h, int ldh, int ktop, int kbot, int 
 {
     const int nb = nsh / 2, nstep = AEROEL__QRSWEEP_NSTEP(nb), slast = kbot - ktop - 1 + 3 * (nb - 1);
     const int i1 = wantt ? 0 : ktop, i2 = wantt ? n - 1 : kbot;
-    double *buf = rf + 4 * (size_t)nb * (size_t)nstep;
+    double *rb = rf + AEROEL__RF * (size_t)nb * (size_t)nstep, *buf = rb + AEROEL__RF * (size_t)nb * (size_t)nstep;
     int s0, s, b, j, nq;
 #define AEROEL__H(i, j) h[(size_t)(i) * (size_t)ldh + (size_t)(j)]
     for (s0 = 0; s0 <= slast; s0 += nstep) {
@@ -6815,13 +6852,30 @@ static void aeroel__qr_sweep(int n, double *h, int ldh, int ktop, int kbot, int 
                     }
                 }
                 {
-                    double *f = rf + 4 * (size_t)nq;
+                    double *f = rf + AEROEL__RF * (size_t)nq;
                     f[0] = (double)(k + 1);
                     f[1] = v2;
                     f[2] = v3;
                     f[3] = t1;
+                    f[4] = (double)b;
                 }
                 nq++;
+            }
+        }
+        /* the records by bulge, each bulge's in order of steps: the same
+         * product, since reflectors of different bulges that change order
+         * here act on disjoint rows (bulge b at step s on rows from
+         * ktop + s - 3 b, bulge b + d >= b + 1 at an earlier step s' < s
+         * on rows ktop + s' - 3 (b + d) .. + 2 < ktop + s - 3 b), and
+         * consecutive ones of a bulge can be applied in pairs */
+        {
+            int cnt[AEROEL__MSQR_NSHMAX / 2 + 1], q;
+            for (b = 0; b <= nb; b++) cnt[b] = 0;
+            for (q = 0; q < nq; q++) cnt[(int)rf[AEROEL__RF * (size_t)q + 4] + 1]++;
+            for (b = 1; b <= nb; b++) cnt[b] += cnt[b - 1];
+            for (q = 0; q < nq; q++) {
+                const double *f = rf + AEROEL__RF * (size_t)q;
+                memcpy(rb + AEROEL__RF * (size_t)cnt[(int)f[4]]++, f, sizeof(double) * AEROEL__RF);
             }
         }
         /* the rows i1..kw0-1 from the right, AEROEL__QRSWEEP_NC rows at a
@@ -6834,7 +6888,7 @@ static void aeroel__qr_sweep(int n, double *h, int ldh, int ktop, int kbot, int 
                 const double *p = &AEROEL__H(j + r, kw0);
                 for (c = 0; c < wc; c++) buf[(size_t)c * (size_t)nr + (size_t)r] = p[c];
             }
-            aeroel__refl_seq_left(nq, rf, buf, nr, kw0, 0, nr - 1);
+            aeroel__refl_seq_left(nq, rb, buf, nr, kw0, 0, nr - 1);
             for (r = 0; r < nr; r++) {
                 double *p = &AEROEL__H(j + r, kw0);
                 for (c = 0; c < wc; c++) p[c] = buf[(size_t)c * (size_t)nr + (size_t)r];
@@ -6843,10 +6897,10 @@ static void aeroel__qr_sweep(int n, double *h, int ldh, int ktop, int kbot, int 
         /* columns kw1+1..i2 of H and zlo..zhi of Z^T from the left, in
          * blocks */
         for (j = kw1 + 1; j <= i2; j += AEROEL__QRSWEEP_NC)
-            aeroel__refl_seq_left(nq, rf, h, ldh, 0, j, j + AEROEL__QRSWEEP_NC - 1 < i2 ? j + AEROEL__QRSWEEP_NC - 1 : i2);
+            aeroel__refl_seq_left(nq, rb, h, ldh, 0, j, j + AEROEL__QRSWEEP_NC - 1 < i2 ? j + AEROEL__QRSWEEP_NC - 1 : i2);
         if (z)
             for (j = zlo; j <= zhi; j += AEROEL__QRSWEEP_NC)
-                aeroel__refl_seq_left(nq, rf, z, ldz, 0, j, j + AEROEL__QRSWEEP_NC - 1 < zhi ? j + AEROEL__QRSWEEP_NC - 1 : zhi);
+                aeroel__refl_seq_left(nq, rb, z, ldz, 0, j, j + AEROEL__QRSWEEP_NC - 1 < zhi ? j + AEROEL__QRSWEEP_NC - 1 : zhi);
     }
 #undef AEROEL__H
 }
@@ -6869,7 +6923,7 @@ static void aeroel__qr_sweep(int n, double *h, int ldh, int ktop, int kbot, int 
 #define AEROEL__NIBBLE 14
 static int aeroel__msqr_nsh(int nh)
 {
-    int ns = nh < 150 ? 10 : nh < 768 ? nh / 12 : 64;
+    int ns = nh < 150 ? 10 : nh < 768 ? nh / 12 : AEROEL__MSQR_NSHMAX;
     if (ns < 2) ns = 2;
     return ns - ns % 2;
 }
