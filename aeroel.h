@@ -5377,6 +5377,23 @@ static void aeroel__axpy_2(int m, double a0, double a1, const double *x,
     }
 }
 
+/* The partial sums of x . y into acc[0..3] (x . y = (acc[0] + acc[2]) +
+ * (acc[1] + acc[3]), the sums of aeroel__dot), vectorised as
+ * aeroel__dot2v below */
+static void aeroel__dotv(int m, const double *x, const double *y, double *acc)
+{
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    int i;
+    for (i = 0; i + 3 < m; i += 4) {
+        s0 += x[i] * y[i];
+        s1 += x[i + 1] * y[i + 1];
+        s2 += x[i + 2] * y[i + 2];
+        s3 += x[i + 3] * y[i + 3];
+    }
+    acc[0] = s0; acc[1] = s1; acc[2] = s2; acc[3] = s3;
+    for (; i < m; i++) acc[0] += x[i] * y[i];
+}
+
 /* The partial sums of (x0 . y, x1 . y) into acc[0..3] (x0 . y = acc[0] +
  * acc[1], x1 . y = acc[2] + acc[3], the same sums as aeroel__dot2). Ending
  * in a group of stores to memory the caller owns (not in a local sum) is
@@ -7153,7 +7170,7 @@ static void aeroel__schur_vectors(int n, double *t, int ldt,
                                   double *q, int ldq, double *work, int blocked)
 {
     const double smlnum = AEROEL__SAFMIN * ((double)n / AEROEL__EPS);
-    double *xr = work, *xi = work + n, tmax = 0.0, xbig;
+    double *xr = work, *xi = work + n, *acc = blocked ? work + 2 * (size_t)n : NULL, tmax = 0.0, xbig, xm;
     int i, j, k, r;
     for (i = 0; i < n; i++)
         for (k = i > 0 ? i - 1 : 0; k < n; k++)
@@ -7177,28 +7194,46 @@ static void aeroel__schur_vectors(int n, double *t, int ldt,
             else { xr[j] = 1.0; xi[j0] = li / c; }
         }
         /* back-substitution, rows j0-1 down to 0, a 2x2 block at a time
-         * where t has a nonzero subdiagonal */
+         * where t has a nonzero subdiagonal; xm bounds max |x_i| (|xr| +
+         * |xi|) over the rows done */
+        xm = 1.0 + fabs(xi[j]) + fabs(xi[j0]);
         for (k = j0 - 1; k >= 0;) {
             int kb = (k > 0 && t[(size_t)k * (size_t)ldt + (size_t)k - 1] != 0.0) ? 2 : 1;
             int k0 = k - kb + 1, ii;
             double br[2], bi[2], scl;
             for (ii = 0; ii < kb; ii++) {
                 const double *row = t + (size_t)(k0 + ii) * (size_t)ldt;
-                br[ii] = -aeroel__dot(j - k, row + k + 1, xr + k + 1);
-                bi[ii] = cplx ? -aeroel__dot(j - k, row + k + 1, xi + k + 1) : 0.0;
+                if (acc && cplx) {
+                    aeroel__dot2v(j - k, xr + k + 1, xi + k + 1, row + k + 1, acc);
+                    br[ii] = -(acc[0] + acc[1]);
+                    bi[ii] = -(acc[2] + acc[3]);
+                } else if (acc) {
+                    aeroel__dotv(j - k, row + k + 1, xr + k + 1, acc);
+                    br[ii] = -((acc[0] + acc[2]) + (acc[1] + acc[3]));
+                    bi[ii] = 0.0;
+                } else {
+                    br[ii] = -aeroel__dot(j - k, row + k + 1, xr + k + 1);
+                    bi[ii] = cplx ? -aeroel__dot(j - k, row + k + 1, xi + k + 1) : 0.0;
+                }
             }
             aeroel__small_solve(kb, t + (size_t)k0 * (size_t)ldt + k0, ldt, lr, li, smin,
                                 xbig, br, bi, &scl);
-            if (scl != 1.0)
+            if (scl != 1.0) {
                 for (i = k + 1; i <= j; i++) { xr[i] *= scl; xi[i] *= scl; }
-            for (ii = 0; ii < kb; ii++) { xr[k0 + ii] = br[ii]; xi[k0 + ii] = bi[ii]; }
+                xm *= scl;
+            }
+            for (ii = 0; ii < kb; ii++) {
+                xr[k0 + ii] = br[ii];
+                xi[k0 + ii] = bi[ii];
+                if (fabs(br[ii]) + fabs(bi[ii]) > xm) xm = fabs(br[ii]) + fabs(bi[ii]);
+            }
             k -= kb;
-            {   /* keep x below 1e100, so that the next scale factor cannot
-                   underflow (defective eigenvalues make x grow fast) */
-                double m = 0.0;
-                for (i = k + 1; i <= j; i++) if (fabs(xr[i]) + fabs(xi[i]) > m) m = fabs(xr[i]) + fabs(xi[i]);
-                if (m > 1e100)
-                    for (i = k + 1; i <= j; i++) { xr[i] /= m; xi[i] /= m; }
+            /* keep x below 1e100, so that the next scale factor cannot
+               underflow (defective eigenvalues make x grow fast); xm
+               exceeds max |x_i| by rounding at most */
+            if (xm > 1e100) {
+                for (i = k + 1; i <= j; i++) { xr[i] /= xm; xi[i] /= xm; }
+                xm = 1.0;
             }
         }
         /* scale x to max modulus 1, then v = Q x into columns j0..j */

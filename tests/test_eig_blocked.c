@@ -758,6 +758,24 @@ int main(void)
     for (i = 0; i < n; i++) { tr[i] = cos(2.0 * BPI * i / n); ti[i] = sin(2.0 * BPI * i / n); }
     /* ||A||_F = sqrt(n); eigenvalue errors ~ n eps: 1e-12 ||A|| */
     known("companion x^n - 1", n, a, tr, ti, 1e-12);
+    /* a Jordan block J_150(0.5) plus a random strictly upper part
+     * (triangular: the eigenvalue 0.5 150 times, exactly): the blocked
+     * back-substitution grows x by ~1/smin a row, so its rescaling below
+     * 1e100 and its scale factors act; the vectors must come back finite
+     * with residuals of a backward-stable solve. Then the same hidden by a
+     * similarity (the eigenvalues scatter by ~eps^(1/150): residuals
+     * only) */
+    n = 150;
+    memset(d, 0, sizeof(double) * n * n);
+    for (i = 0; i < n; i++) {
+        d[i * n + i] = 0.5;
+        for (j = i + 1; j < n; j++) d[i * n + j] = j == i + 1 ? 1.0 : 0.1 * brnd();
+        tr[i] = 0.5;
+        ti[i] = 0.0;
+    }
+    known("Jordan block J(0.5) + upper", n, d, tr, ti, 1e-15);
+    similar(n, d, a);
+    known("Jordan block J(0.5) + upper, similar", n, a, NULL, NULL, 0.0);
     /* the bench's aero matrices at n = 200 and 300 (residuals only) */
     bseed = 977;
     make_aero(70, 60, a);
