@@ -6923,20 +6923,24 @@ static void aeroel__qr_sweep(int n, double *h, int ldh, int ktop, int kbot, int 
 }
 
 /* Parameters by the size nh of the block, chosen by measurement (random
- * and aero matrices, n = 100..800, against aeroel__hqr2 on the same
- * Hessenberg matrix): the double-shift code is as fast or faster below
- * AEROEL__MSQR_NMIN_T rows when the Schur form and vectors are wanted and
- * below AEROEL__MSQR_NMIN_E for eigenvalues only (measured ratios
- * multishift / double shift at n = 200, 300, 400, 800: 0.94, 0.84, 0.73,
- * 0.47 with vectors, 1.09, 1.01, 0.88, 0.65 without). Above, nsh ~ nh / 12
+ * and aero matrices, n = 100..800, the drivers' times): the double-shift
+ * code is as fast or faster below AEROEL__MSQR_NMIN_T rows when the Schur
+ * form and vectors are wanted and below AEROEL__MSQR_NMIN_E for
+ * eigenvalues only. Since the sweep's updates above the window run
+ * vectorised (transposed copies) and in pairs, the multishift code wins
+ * from ~80 rows (LAPACK's NMIN is 75): aeroel_eig at n = 200, 300, 400
+ * took 15.2, 43.1, 92.8 ms with the crossover at 80 against 17.8, 45.2,
+ * ~99 at 200; aeroel_eigvals 7.5, 20.2, 42.6 ms with it at 120 against
+ * 8.4, 24.8, ~50 at 350 (random matrices, minima of 4-8 runs; a shared
+ * machine). Above, nsh ~ nh / 12
  * shifts a sweep (at most 64) and an AED window of as many rows: LAPACK's
  * choice (about nh / log2 nh, windows 1.5 times larger above 500) was
  * 5-10 % slower here, since its matrix products, which favour long chains
  * and large windows, run no faster than the row kernels in this build. A
  * sweep follows an AED that deflated fewer than AEROEL__NIBBLE % of the
  * window. */
-#define AEROEL__MSQR_NMIN_T 200
-#define AEROEL__MSQR_NMIN_E 350
+#define AEROEL__MSQR_NMIN_T 80
+#define AEROEL__MSQR_NMIN_E 120
 #define AEROEL__NIBBLE 14
 static int aeroel__msqr_nsh(int nh)
 {

@@ -214,9 +214,10 @@ static void similar(int n, const double *d, double *a)
 }
 
 /* the drivers on a with known eigenvalues (tr, ti): eigenvalues of both
- * drivers within tol ||A||_F, eig and eigvals the same (same arithmetic on
- * the active block: 1e-13 ||A|| as in tests/test_eig.c), eigenpair
- * residuals <= 1e-12 */
+ * drivers within tol ||A||_F, eig and eigvals the same (1e-13 ||A|| as in
+ * tests/test_eig.c: backward-stable paths, the multishift one with or
+ * without the Schur form, or the double-shift one, on eigenvalues of
+ * condition ~1), eigenpair residuals <= 1e-12 */
 static void known(const char *name, int n, const double *a, const double *tr, const double *ti, double tol)
 {
     static double h[BN * BN], v[BN * BN];
@@ -763,8 +764,9 @@ int main(void)
      * back-substitution grows x by ~1/smin a row, so its rescaling below
      * 1e100 and its scale factors act; the vectors must come back finite
      * with residuals of a backward-stable solve. Then the same hidden by a
-     * similarity (the eigenvalues scatter by ~eps^(1/150): residuals
-     * only) */
+     * similarity: the eigenvalues scatter by ~eps^(1/150), so two
+     * backward-stable paths (eig, eigvals) need not agree to better than
+     * that; residuals only, bound 1e-12 as in known() */
     n = 150;
     memset(d, 0, sizeof(double) * n * n);
     for (i = 0; i < n; i++) {
@@ -775,7 +777,14 @@ int main(void)
     }
     known("Jordan block J(0.5) + upper", n, d, tr, ti, 1e-15);
     similar(n, d, a);
-    known("Jordan block J(0.5) + upper, similar", n, a, NULL, NULL, 0.0);
+    {
+        static double vj[BN * BN];
+        double wr[BN], wi[BN], r;
+        CHECK_STATUS(aeroel_eig(n, a, n, wr, wi, vj, n), AEROEL_OK);
+        r = vec_res(n, a, wr, wi, vj);
+        CHECK(r <= 1e-12, "Jordan block, similar: eigenpair residual %.3g", r);
+        printf("   Jordan block J(0.5) + upper, similar n = %d: residual %.2e\n", n, r);
+    }
     /* the bench's aero matrices at n = 200 and 300 (residuals only) */
     bseed = 977;
     make_aero(70, 60, a);
