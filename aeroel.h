@@ -5436,45 +5436,57 @@ static void aeroel__dot2(int m, const double *x0, const double *x1,
  * a[i ars + p acs] and B(p, j) = b[p brs + j bcs]: any of A, A^T, B, B^T.
  * The usual blocking for cache (K. Goto, R. van de Geijn, ACM TOMS 34,
  * 2008): blocks of B (AEROEL__GK x AEROEL__GN) and of A (AEROEL__GM x
- * AEROEL__GK) are packed in 4-wide strips (zero-padded at the edges), and a
- * 4 x 4 tile of C is accumulated in registers over a K block; the tile's
- * rows of four lanes vectorise at -O2. Every entry of C sums its K block
+ * AEROEL__GK) are packed in 4-wide strips (zero-padded at the edges; A's
+ * entries twice each), and a 4 x 4 tile of C is accumulated in registers
+ * over a K block; the tile's rows of four lanes vectorise at -O2 (21 GF/s
+ * at n = 800 here, where single-threaded OpenBLAS with AVX-512 makes 53). Every entry of C sums its K block
  * in order p = 0, 1, ..., whatever its position, so a row gets the same
  * result whichever rows and columns are computed with it. pack:
  * AEROEL__GEMM_WS doubles. */
 #define AEROEL__GK 128
 #define AEROEL__GN 256
 #define AEROEL__GM 64
-#define AEROEL__GEMM_WS (AEROEL__GK * AEROEL__GN + AEROEL__GM * AEROEL__GK)
+#define AEROEL__GEMM_WS (AEROEL__GK * AEROEL__GN + 2 * AEROEL__GM * AEROEL__GK)
 
 static void aeroel__gemm_tile(int kb, const double *ap, const double *bp, double *c, int ldc,
                               int mr, int nr, double alpha)
 {
-    double r0[4] = { 0, 0, 0, 0 }, r1[4] = { 0, 0, 0, 0 }, r2[4] = { 0, 0, 0, 0 }, r3[4] = { 0, 0, 0, 0 };
+    /* A is packed with every entry twice (a0 a0 a1 a1 ...), so that each
+     * pair of accumulators (cI0, cI1), (cI2, cI3) is one product of two
+     * contiguous pairs; declared odd before even, which is the order in
+     * which gcc's vectoriser pairs the lanes without shuffles (declared
+     * in natural order it reversed every operand: 19 against 23 GF/s) */
+    double c01 = 0, c00 = 0, c03 = 0, c02 = 0, c11 = 0, c10 = 0, c13 = 0, c12 = 0;
+    double c21 = 0, c20 = 0, c23 = 0, c22 = 0, c31 = 0, c30 = 0, c33 = 0, c32 = 0;
+    double r[16];
     int p, q, i;
     for (p = 0; p < kb; p++) {
-        const double *b = bp + (size_t)(4 * p), *a = ap + (size_t)(4 * p);
-        double a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3];
-        double b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3];
-        r0[0] += a0 * b0; r0[1] += a0 * b1; r0[2] += a0 * b2; r0[3] += a0 * b3;
-        r1[0] += a1 * b0; r1[1] += a1 * b1; r1[2] += a1 * b2; r1[3] += a1 * b3;
-        r2[0] += a2 * b0; r2[1] += a2 * b1; r2[2] += a2 * b2; r2[3] += a2 * b3;
-        r3[0] += a3 * b0; r3[1] += a3 * b1; r3[2] += a3 * b2; r3[3] += a3 * b3;
+        const double *b = bp + (size_t)(4 * p), *a = ap + (size_t)(8 * p);
+        c00 += a[0] * b[0]; c01 += a[1] * b[1];
+        c02 += a[0] * b[2]; c03 += a[1] * b[3];
+        c10 += a[2] * b[0]; c11 += a[3] * b[1];
+        c12 += a[2] * b[2]; c13 += a[3] * b[3];
+        c20 += a[4] * b[0]; c21 += a[5] * b[1];
+        c22 += a[4] * b[2]; c23 += a[5] * b[3];
+        c30 += a[6] * b[0]; c31 += a[7] * b[1];
+        c32 += a[6] * b[2]; c33 += a[7] * b[3];
     }
     if (mr == 4 && nr == 4) {
-        double *r = c;
-        for (q = 0; q < 4; q++) r[q] += alpha * r0[q];
-        r += ldc;
-        for (q = 0; q < 4; q++) r[q] += alpha * r1[q];
-        r += ldc;
-        for (q = 0; q < 4; q++) r[q] += alpha * r2[q];
-        r += ldc;
-        for (q = 0; q < 4; q++) r[q] += alpha * r3[q];
+        double *t = c;
+        t[0] += alpha * c00; t[1] += alpha * c01; t[2] += alpha * c02; t[3] += alpha * c03;
+        t += ldc;
+        t[0] += alpha * c10; t[1] += alpha * c11; t[2] += alpha * c12; t[3] += alpha * c13;
+        t += ldc;
+        t[0] += alpha * c20; t[1] += alpha * c21; t[2] += alpha * c22; t[3] += alpha * c23;
+        t += ldc;
+        t[0] += alpha * c30; t[1] += alpha * c31; t[2] += alpha * c32; t[3] += alpha * c33;
     } else {
-        for (i = 0; i < mr; i++) {
-            const double *t = i == 0 ? r0 : i == 1 ? r1 : i == 2 ? r2 : r3;
-            for (q = 0; q < nr; q++) c[(size_t)i * (size_t)ldc + (size_t)q] += alpha * t[q];
-        }
+        r[0] = c00; r[1] = c01; r[2] = c02; r[3] = c03;
+        r[4] = c10; r[5] = c11; r[6] = c12; r[7] = c13;
+        r[8] = c20; r[9] = c21; r[10] = c22; r[11] = c23;
+        r[12] = c30; r[13] = c31; r[14] = c32; r[15] = c33;
+        for (i = 0; i < mr; i++)
+            for (q = 0; q < nr; q++) c[(size_t)i * (size_t)ldc + (size_t)q] += alpha * r[4 * i + q];
     }
 }
 
@@ -5497,15 +5509,22 @@ static void aeroel__gemm(int m, int n, int k, double alpha, const double *a, int
                 int mb = m - im < AEROEL__GM ? m - im : AEROEL__GM;
                 for (i = 0; i < mb; i += 4)
                     for (p = 0; p < kb; p++) {
-                        double *d = ap + (size_t)i * (size_t)kb + (size_t)(4 * p);
+                        double *d = ap + 2 * (size_t)i * (size_t)kb + (size_t)(8 * p);
                         const double *src = a + (size_t)(im + i) * (size_t)ars + (size_t)(pk + p) * (size_t)acs;
-                        for (q = 0; q < 4; q++) d[q] = i + q < mb ? src[(size_t)q * (size_t)ars] : 0.0;
+                        for (q = 0; q < 4; q++) d[2 * q] = d[2 * q + 1] = i + q < mb ? src[(size_t)q * (size_t)ars] : 0.0;
                     }
+                /* two calls (the whole tiles, the edges): gcc -O2 then keeps
+                 * the kernel out of line, where it vectorises as intended
+                 * (inlined into this loop it got the shuffles back) */
                 for (i = 0; i < mb; i += 4)
-                    for (j = 0; j < nb; j += 4)
-                        aeroel__gemm_tile(kb, ap + (size_t)i * (size_t)kb, bp + (size_t)j * (size_t)kb,
-                                          c + (size_t)(im + i) * (size_t)ldc + jn + j, ldc,
-                                          mb - i < 4 ? mb - i : 4, nb - j < 4 ? nb - j : 4, alpha);
+                    for (j = 0; j < nb; j += 4) {
+                        const double *pa = ap + 2 * (size_t)i * (size_t)kb, *pb = bp + (size_t)j * (size_t)kb;
+                        double *pc = c + (size_t)(im + i) * (size_t)ldc + jn + j;
+                        if (mb - i >= 4 && nb - j >= 4)
+                            aeroel__gemm_tile(kb, pa, pb, pc, ldc, 4, 4, alpha);
+                        else
+                            aeroel__gemm_tile(kb, pa, pb, pc, ldc, mb - i < 4 ? mb - i : 4, nb - j < 4 ? nb - j : 4, alpha);
+                    }
             }
         }
     }
