@@ -5511,7 +5511,7 @@ static void aeroel__gemm(int m, int n, int k, double alpha, const double *a, int
                     for (p = 0; p < kb; p++) {
                         double *d = ap + 2 * (size_t)i * (size_t)kb + (size_t)(8 * p);
                         const double *src = a + (size_t)(im + i) * (size_t)ars + (size_t)(pk + p) * (size_t)acs;
-                        for (q = 0; q < 4; q++) d[2 * q] = d[2 * q + 1] = i + q < mb ? src[(size_t)q * (size_t)ars] : 0.0;
+                        for (q = 0; q < 4; q++) d[2 * (size_t)q] = d[2 * (size_t)q + 1] = i + q < mb ? src[(size_t)q * (size_t)ars] : 0.0;
                     }
                 /* two calls (the whole tiles, the edges): gcc -O2 then keeps
                  * the kernel out of line, where it vectorises as intended
@@ -6766,7 +6766,7 @@ static int aeroel__aed(int n, double *h, int ldh, int ktop, int kbot, int nw, in
 #define AEROEL__QRSWEEP_WW(nb) (AEROEL__QRSWEEP_NSTEP(nb) + 3 * (nb) + 5)
 static size_t aeroel__qr_sweep_ws(int nsh)
 {
-    return 2 * AEROEL__RF * (size_t)(nsh / 2) * (size_t)AEROEL__QRSWEEP_NSTEP(nsh / 2) +
+    return (size_t)(2 * AEROEL__RF) * (size_t)(nsh / 2) * (size_t)AEROEL__QRSWEEP_NSTEP(nsh / 2) +
            (size_t)AEROEL__QRSWEEP_WW(nsh / 2) * AEROEL__QRSWEEP_NC;
 }
 
