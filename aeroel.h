@@ -5271,7 +5271,7 @@ AEROEL_DEF int aeroel_symeig(int n, double *a, int lda, double *w, double *v, in
  *      deflation, an iteration cap of 30 per eigenvalue, and every
  *      converged 2x2 block put in standard form (upper triangular for a
  *      real pair, equal diagonal and b c < 0 for a complex pair); blocks
- *      of 200 rows and more (350 for eigenvalues only) go to the
+ *      of 80 rows and more (120 for eigenvalues only) go to the
  *      small-bulge multishift QR with aggressive early deflation
  *      (Braman, Byers & Mathias 2002; "multishift QR" below), which hands
  *      what remains below those sizes back to the double-shift code;
@@ -5280,7 +5280,9 @@ AEROEL_DEF int aeroel_symeig(int n, double *a, int lda, double *w, double *v, in
  *      form); T x = lambda x is solved by back-substitution (tiny pivots
  *      perturbed to smin = max(eps |lambda|, tiny), running rescaling
  *      against overflow), v = Q x, the balancing is undone and v is
- *      normalised.
+ *      normalised; every pair's residual |A v - lambda v| is checked
+ *      (one product A V above 97 rows) and a poor one refined by inverse
+ *      iteration.
  *
  * Storage is row-major, so every kernel runs along rows: reflectors applied
  * from the left update three (or m) contiguous rows, those applied from the
