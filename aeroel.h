@@ -5441,9 +5441,10 @@ static void aeroel__dot2(int m, const double *x0, const double *x1,
  * AEROEL__GK) are packed in 4-wide strips (zero-padded at the edges; A's
  * entries twice each), and a 4 x 4 tile of C is accumulated in registers
  * over a K block; the tile's rows of four lanes vectorise at -O2 (21 GF/s
- * at n = 800 here, where single-threaded OpenBLAS with AVX-512 makes 53). Every entry of C sums its K block
- * in order p = 0, 1, ..., whatever its position, so a row gets the same
- * result whichever rows and columns are computed with it. pack:
+ * at n = 800 here; single-threaded OpenBLAS, AVX-512: 53). Every entry of
+ * C sums its K block in order p = 0, 1, ..., whatever its position, so a
+ * row gets the same result whichever rows and columns are computed with
+ * it. pack:
  * AEROEL__GEMM_WS doubles. */
 #define AEROEL__GK 128
 #define AEROEL__GN 256
