@@ -5276,7 +5276,7 @@ AEROEL_DEF int aeroel_symeig(int n, double *a, int lda, double *w, double *v, in
  *      deflation, an iteration cap of 30 per eigenvalue, and every
  *      converged 2x2 block put in standard form (upper triangular for a
  *      real pair, equal diagonal and b c < 0 for a complex pair); blocks
- *      of 200 rows and more (350 for eigenvalues only) go to the
+ *      of 80 rows and more (120 for eigenvalues only) go to the
  *      small-bulge multishift QR with aggressive early deflation
  *      (Braman, Byers & Mathias 2002; "multishift QR" below), which hands
  *      what remains below those sizes back to the double-shift code;
@@ -5285,7 +5285,9 @@ AEROEL_DEF int aeroel_symeig(int n, double *a, int lda, double *w, double *v, in
  *      form); T x = lambda x is solved by back-substitution (tiny pivots
  *      perturbed to smin = max(eps |lambda|, tiny), running rescaling
  *      against overflow), v = Q x, the balancing is undone and v is
- *      normalised.
+ *      normalised; every pair's residual |A v - lambda v| is checked
+ *      (one product A V above 97 rows) and a poor one refined by inverse
+ *      iteration.
  *
  * Storage is row-major, so every kernel runs along rows: reflectors applied
  * from the left update three (or m) contiguous rows, those applied from the
@@ -5382,6 +5384,43 @@ static void aeroel__axpy_2(int m, double a0, double a1, const double *x,
     }
 }
 
+/* The partial sums of x . y into acc[0..3] (x . y = (acc[0] + acc[2]) +
+ * (acc[1] + acc[3]), the sums of aeroel__dot), vectorised as
+ * aeroel__dot2v below */
+static void aeroel__dotv(int m, const double *x, const double *y, double *acc)
+{
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    int i;
+    for (i = 0; i + 3 < m; i += 4) {
+        s0 += x[i] * y[i];
+        s1 += x[i + 1] * y[i + 1];
+        s2 += x[i + 2] * y[i + 2];
+        s3 += x[i + 3] * y[i + 3];
+    }
+    acc[0] = s0; acc[1] = s1; acc[2] = s2; acc[3] = s3;
+    for (; i < m; i++) acc[0] += x[i] * y[i];
+}
+
+/* The partial sums of (x0 . y, x1 . y) into acc[0..3] (x0 . y = acc[0] +
+ * acc[1], x1 . y = acc[2] + acc[3], the same sums as aeroel__dot2). Ending
+ * in a group of stores to memory the caller owns (not in a local sum) is
+ * what makes gcc -O2 pair the lanes into SIMD operations; acc must not be
+ * a local array (it would be promoted to scalars). */
+static void aeroel__dot2v(int m, const double *x0, const double *x1, const double *y, double *acc)
+{
+    double s0 = 0.0, s1 = 0.0, r0 = 0.0, r1 = 0.0;
+    int i;
+    for (i = 0; i + 1 < m; i += 2) {
+        double y0 = y[i], y1 = y[i + 1];
+        s0 += x0[i] * y0;
+        s1 += x0[i + 1] * y1;
+        r0 += x1[i] * y0;
+        r1 += x1[i + 1] * y1;
+    }
+    acc[0] = s0; acc[1] = s1; acc[2] = r0; acc[3] = r1;
+    if (m % 2) { acc[0] += x0[m - 1] * y[m - 1]; acc[2] += x1[m - 1] * y[m - 1]; }
+}
+
 /* (x0 . y, x1 . y) */
 static void aeroel__dot2(int m, const double *x0, const double *x1,
                          const double *y, double *d0, double *d1)
@@ -5404,45 +5443,58 @@ static void aeroel__dot2(int m, const double *x0, const double *x1,
  * a[i ars + p acs] and B(p, j) = b[p brs + j bcs]: any of A, A^T, B, B^T.
  * The usual blocking for cache (K. Goto, R. van de Geijn, ACM TOMS 34,
  * 2008): blocks of B (AEROEL__GK x AEROEL__GN) and of A (AEROEL__GM x
- * AEROEL__GK) are packed in 4-wide strips (zero-padded at the edges), and a
- * 4 x 4 tile of C is accumulated in registers over a K block; the tile's
- * rows of four lanes vectorise at -O2. Every entry of C sums its K block
- * in order p = 0, 1, ..., whatever its position, so a row gets the same
- * result whichever rows and columns are computed with it. pack:
+ * AEROEL__GK) are packed in 4-wide strips (zero-padded at the edges; A's
+ * entries twice each), and a 4 x 4 tile of C is accumulated in registers
+ * over a K block; the tile's rows of four lanes vectorise at -O2 (21 GF/s
+ * at n = 800 here; single-threaded OpenBLAS, AVX-512: 53). Every entry of
+ * C sums its K block in order p = 0, 1, ..., whatever its position, so a
+ * row gets the same result whichever rows and columns are computed with
+ * it. pack:
  * AEROEL__GEMM_WS doubles. */
 #define AEROEL__GK 128
 #define AEROEL__GN 256
 #define AEROEL__GM 64
-#define AEROEL__GEMM_WS (AEROEL__GK * AEROEL__GN + AEROEL__GM * AEROEL__GK)
+#define AEROEL__GEMM_WS (AEROEL__GK * AEROEL__GN + 2 * AEROEL__GM * AEROEL__GK)
 
 static void aeroel__gemm_tile(int kb, const double *ap, const double *bp, double *c, int ldc,
                               int mr, int nr, double alpha)
 {
-    double r0[4] = { 0, 0, 0, 0 }, r1[4] = { 0, 0, 0, 0 }, r2[4] = { 0, 0, 0, 0 }, r3[4] = { 0, 0, 0, 0 };
+    /* A is packed with every entry twice (a0 a0 a1 a1 ...), so that each
+     * pair of accumulators (cI0, cI1), (cI2, cI3) is one product of two
+     * contiguous pairs; declared odd before even, which is the order in
+     * which gcc's vectoriser pairs the lanes without shuffles (declared
+     * in natural order it reversed every operand: 19 against 23 GF/s) */
+    double c01 = 0, c00 = 0, c03 = 0, c02 = 0, c11 = 0, c10 = 0, c13 = 0, c12 = 0;
+    double c21 = 0, c20 = 0, c23 = 0, c22 = 0, c31 = 0, c30 = 0, c33 = 0, c32 = 0;
+    double r[16];
     int p, q, i;
     for (p = 0; p < kb; p++) {
-        const double *b = bp + (size_t)(4 * p), *a = ap + (size_t)(4 * p);
-        double a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3];
-        double b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3];
-        r0[0] += a0 * b0; r0[1] += a0 * b1; r0[2] += a0 * b2; r0[3] += a0 * b3;
-        r1[0] += a1 * b0; r1[1] += a1 * b1; r1[2] += a1 * b2; r1[3] += a1 * b3;
-        r2[0] += a2 * b0; r2[1] += a2 * b1; r2[2] += a2 * b2; r2[3] += a2 * b3;
-        r3[0] += a3 * b0; r3[1] += a3 * b1; r3[2] += a3 * b2; r3[3] += a3 * b3;
+        const double *b = bp + (size_t)(4 * p), *a = ap + (size_t)(8 * p);
+        c00 += a[0] * b[0]; c01 += a[1] * b[1];
+        c02 += a[0] * b[2]; c03 += a[1] * b[3];
+        c10 += a[2] * b[0]; c11 += a[3] * b[1];
+        c12 += a[2] * b[2]; c13 += a[3] * b[3];
+        c20 += a[4] * b[0]; c21 += a[5] * b[1];
+        c22 += a[4] * b[2]; c23 += a[5] * b[3];
+        c30 += a[6] * b[0]; c31 += a[7] * b[1];
+        c32 += a[6] * b[2]; c33 += a[7] * b[3];
     }
     if (mr == 4 && nr == 4) {
-        double *r = c;
-        for (q = 0; q < 4; q++) r[q] += alpha * r0[q];
-        r += ldc;
-        for (q = 0; q < 4; q++) r[q] += alpha * r1[q];
-        r += ldc;
-        for (q = 0; q < 4; q++) r[q] += alpha * r2[q];
-        r += ldc;
-        for (q = 0; q < 4; q++) r[q] += alpha * r3[q];
+        double *t = c;
+        t[0] += alpha * c00; t[1] += alpha * c01; t[2] += alpha * c02; t[3] += alpha * c03;
+        t += ldc;
+        t[0] += alpha * c10; t[1] += alpha * c11; t[2] += alpha * c12; t[3] += alpha * c13;
+        t += ldc;
+        t[0] += alpha * c20; t[1] += alpha * c21; t[2] += alpha * c22; t[3] += alpha * c23;
+        t += ldc;
+        t[0] += alpha * c30; t[1] += alpha * c31; t[2] += alpha * c32; t[3] += alpha * c33;
     } else {
-        for (i = 0; i < mr; i++) {
-            const double *t = i == 0 ? r0 : i == 1 ? r1 : i == 2 ? r2 : r3;
-            for (q = 0; q < nr; q++) c[(size_t)i * (size_t)ldc + (size_t)q] += alpha * t[q];
-        }
+        r[0] = c00; r[1] = c01; r[2] = c02; r[3] = c03;
+        r[4] = c10; r[5] = c11; r[6] = c12; r[7] = c13;
+        r[8] = c20; r[9] = c21; r[10] = c22; r[11] = c23;
+        r[12] = c30; r[13] = c31; r[14] = c32; r[15] = c33;
+        for (i = 0; i < mr; i++)
+            for (q = 0; q < nr; q++) c[(size_t)i * (size_t)ldc + (size_t)q] += alpha * r[4 * i + q];
     }
 }
 
@@ -5465,15 +5517,22 @@ static void aeroel__gemm(int m, int n, int k, double alpha, const double *a, int
                 int mb = m - im < AEROEL__GM ? m - im : AEROEL__GM;
                 for (i = 0; i < mb; i += 4)
                     for (p = 0; p < kb; p++) {
-                        double *d = ap + (size_t)i * (size_t)kb + (size_t)(4 * p);
+                        double *d = ap + 2 * (size_t)i * (size_t)kb + (size_t)(8 * p);
                         const double *src = a + (size_t)(im + i) * (size_t)ars + (size_t)(pk + p) * (size_t)acs;
-                        for (q = 0; q < 4; q++) d[q] = i + q < mb ? src[(size_t)q * (size_t)ars] : 0.0;
+                        for (q = 0; q < 4; q++) d[2 * (size_t)q] = d[2 * (size_t)q + 1] = i + q < mb ? src[(size_t)q * (size_t)ars] : 0.0;
                     }
+                /* two calls (the whole tiles, the edges): gcc -O2 then keeps
+                 * the kernel out of line, where it vectorises as intended
+                 * (inlined into this loop it got the shuffles back) */
                 for (i = 0; i < mb; i += 4)
-                    for (j = 0; j < nb; j += 4)
-                        aeroel__gemm_tile(kb, ap + (size_t)i * (size_t)kb, bp + (size_t)j * (size_t)kb,
-                                          c + (size_t)(im + i) * (size_t)ldc + jn + j, ldc,
-                                          mb - i < 4 ? mb - i : 4, nb - j < 4 ? nb - j : 4, alpha);
+                    for (j = 0; j < nb; j += 4) {
+                        const double *pa = ap + 2 * (size_t)i * (size_t)kb, *pb = bp + (size_t)j * (size_t)kb;
+                        double *pc = c + (size_t)(im + i) * (size_t)ldc + jn + j;
+                        if (mb - i >= 4 && nb - j >= 4)
+                            aeroel__gemm_tile(kb, pa, pb, pc, ldc, 4, 4, alpha);
+                        else
+                            aeroel__gemm_tile(kb, pa, pb, pc, ldc, mb - i < 4 ? mb - i : 4, nb - j < 4 ? nb - j : 4, alpha);
+                    }
             }
         }
     }
@@ -5748,10 +5807,10 @@ static void aeroel__hessenberg(int n, double *a, int lda, int lo, int hi,
             /* Y(k+1:hi, j) = t (A(k+1:hi, c+1:hi) v - Y(k+1:hi, 0:j-1) V^T v) with
              * the trailing columns not yet updated, as Y = A V T needs */
             for (r = k + 1; r + 1 <= hi; r += 2) {
-                double d0, d1;
-                aeroel__dot2(hi - c, &AEROEL__A(r, c + 1), &AEROEL__A(r + 1, c + 1), vj + j, &d0, &d1);
-                Y[(size_t)r * (size_t)nb + (size_t)j] = d0;
-                Y[(size_t)(r + 1) * (size_t)nb + (size_t)j] = d1;
+                double *acc = pack;   /* free between the products */
+                aeroel__dot2v(hi - c, &AEROEL__A(r, c + 1), &AEROEL__A(r + 1, c + 1), vj + j, acc);
+                Y[(size_t)r * (size_t)nb + (size_t)j] = acc[0] + acc[1];
+                Y[(size_t)(r + 1) * (size_t)nb + (size_t)j] = acc[2] + acc[3];
             }
             if (r <= hi) Y[(size_t)r * (size_t)nb + (size_t)j] = aeroel__dot(hi - c, &AEROEL__A(r, c + 1), vj + j);
             for (i = 0; i < j; i++) W[i] = aeroel__dot(m - j, Vt + (size_t)i * (size_t)m + j, vj + j);
@@ -6708,24 +6767,65 @@ static int aeroel__aed(int n, double *h, int ldh, int ktop, int kbot, int nw, in
  * only add flops. ws: aeroel__qr_sweep_ws(nsh) doubles. */
 #define AEROEL__QRSWEEP_NSTEP(nb) (3 * (nb) > 24 ? 3 * (nb) : 24)
 #define AEROEL__QRSWEEP_NC 96
+/* doubles per recorded reflector; the most shifts of a sweep */
+#define AEROEL__RF 5
+#define AEROEL__MSQR_NSHMAX 64
+/* the window's width: at most nstep + 3 (nb - 1) + 5 columns */
+#define AEROEL__QRSWEEP_WW(nb) (AEROEL__QRSWEEP_NSTEP(nb) + 3 * (nb) + 5)
 static size_t aeroel__qr_sweep_ws(int nsh)
 {
-    return 4 * (size_t)(nsh / 2) * (size_t)AEROEL__QRSWEEP_NSTEP(nsh / 2);
+    return (size_t)(2 * AEROEL__RF) * (size_t)(nsh / 2) * (size_t)AEROEL__QRSWEEP_NSTEP(nsh / 2) +
+           (size_t)AEROEL__QRSWEEP_WW(nsh / 2) * AEROEL__QRSWEEP_NC;
 }
 
-/* the recorded reflectors rf[4 q ..]: first row, v2, v3 (0 for a 2-row
- * one), tau; applied in order to columns c0..c1 of the rows of a (lda) */
-static void aeroel__refl_seq_left(int nq, const double *rf, double *a, int lda, int c0, int c1)
+/* Two 3-row reflectors in succession, the second one row lower (rows
+ * r0..r2, then r1..r3; f, g as the records below), over columns j0..j1:
+ * each entry gets the same operations in the same order as by two calls
+ * of aeroel__refl3_rows, with a third fewer loads and stores. */
+static void aeroel__refl3x2_rows(double *r0, double *r1, double *r2, double *r3, int j0, int j1,
+                                 const double *f, const double *g)
+{
+    const double v2 = f[1], v3 = f[2], t1 = f[3], t2 = f[3] * f[1], t3 = f[3] * f[2];
+    const double w2 = g[1], w3 = g[2], u1 = g[3], u2 = g[3] * g[1], u3 = g[3] * g[2];
+    int j;
+    for (j = j0; j < j1; j += 2) {
+        double a0 = r0[j], a1 = r0[j + 1], b0 = r1[j], b1 = r1[j + 1];
+        double c0 = r2[j], c1 = r2[j + 1], d0 = r3[j], d1 = r3[j + 1];
+        double s0 = a0 + v2 * b0 + v3 * c0, s1 = a1 + v2 * b1 + v3 * c1, q0, q1;
+        a0 -= s0 * t1; a1 -= s1 * t1;
+        b0 -= s0 * t2; b1 -= s1 * t2;
+        c0 -= s0 * t3; c1 -= s1 * t3;
+        q0 = b0 + w2 * c0 + w3 * d0; q1 = b1 + w2 * c1 + w3 * d1;
+        r0[j] = a0; r0[j + 1] = a1;
+        r1[j] = b0 - q0 * u1; r1[j + 1] = b1 - q1 * u1;
+        r2[j] = c0 - q0 * u2; r2[j + 1] = c1 - q1 * u2;
+        r3[j] = d0 - q0 * u3; r3[j + 1] = d1 - q1 * u3;
+    }
+    if (j == j1) {
+        aeroel__refl3_rows(r0, r1, r2, j, j, v2, v3, t1, t2, t3);
+        aeroel__refl3_rows(r1, r2, r3, j, j, w2, w3, u1, u2, u3);
+    }
+}
+
+/* the recorded reflectors rf[AEROEL__RF q ..]: first row, v2, v3 (0 for a
+ * 2-row one), tau, bulge; applied in order to columns c0..c1 of the rows
+ * of a (lda), row f[0] - roff for a reflector of first row f[0]; two
+ * successive 3-row ones of a bulge (rows r, r + 1) at once */
+static void aeroel__refl_seq_left(int nq, const double *rf, double *a, int lda, int roff, int c0, int c1)
 {
     int q;
     for (q = 0; q < nq; q++) {
-        const double *f = rf + 4 * (size_t)q;
-        int r = (int)f[0];
+        const double *f = rf + AEROEL__RF * (size_t)q;
+        int r = (int)f[0] - roff;
         double *r0 = a + (size_t)r * (size_t)lda, *r1 = r0 + lda;
-        if (f[2] != 0.0)
+        if (f[2] != 0.0 && q + 1 < nq && f[AEROEL__RF] == f[0] + 1.0 && f[AEROEL__RF + 2] != 0.0) {
+            aeroel__refl3x2_rows(r0, r1, r1 + lda, r1 + 2 * (size_t)lda, c0, c1, f, f + AEROEL__RF);
+            q++;
+        } else if (f[2] != 0.0) {
             aeroel__refl3_rows(r0, r1, r1 + lda, c0, c1, f[1], f[2], f[3], f[3] * f[1], f[3] * f[2]);
-        else
+        } else {
             aeroel__refl2_rows(r0, r1, c0, c1, f[1], f[3], f[3] * f[1]);
+        }
     }
 }
 
@@ -6734,7 +6834,8 @@ static void aeroel__qr_sweep(int n, double *h, int ldh, int ktop, int kbot, int 
 {
     const int nb = nsh / 2, nstep = AEROEL__QRSWEEP_NSTEP(nb), slast = kbot - ktop - 1 + 3 * (nb - 1);
     const int i1 = wantt ? 0 : ktop, i2 = wantt ? n - 1 : kbot;
-    int s0, s, b, j, q, nq;
+    double *rb = rf + AEROEL__RF * (size_t)nb * (size_t)nstep, *buf = rb + AEROEL__RF * (size_t)nb * (size_t)nstep;
+    int s0, s, b, j, nq;
 #define AEROEL__H(i, j) h[(size_t)(i) * (size_t)ldh + (size_t)(j)]
     for (s0 = 0; s0 <= slast; s0 += nstep) {
         int s1 = s0 + nstep - 1 < slast ? s0 + nstep - 1 : slast;
@@ -6795,63 +6896,82 @@ static void aeroel__qr_sweep(int n, double *h, int ldh, int ktop, int kbot, int 
                     }
                 }
                 {
-                    double *f = rf + 4 * (size_t)nq;
+                    double *f = rf + AEROEL__RF * (size_t)nq;
                     f[0] = (double)(k + 1);
                     f[1] = v2;
                     f[2] = v3;
                     f[3] = t1;
+                    f[4] = (double)b;
                 }
                 nq++;
             }
         }
-        /* the rows i1..kw0-1 from the right, one row at a time */
-        for (j = i1; j < kw0; j++) {
-            double *p = &AEROEL__H(j, 0);
+        /* the records by bulge, each bulge's in order of steps: the same
+         * product, since reflectors of different bulges that change order
+         * here act on disjoint rows (bulge b at step s on rows from
+         * ktop + s - 3 b, bulge b + d >= b + 1 at an earlier step s' < s
+         * on rows ktop + s' - 3 (b + d) .. + 2 < ktop + s - 3 b), and
+         * consecutive ones of a bulge can be applied in pairs */
+        {
+            int cnt[AEROEL__MSQR_NSHMAX / 2 + 1], q;
+            for (b = 0; b <= nb; b++) cnt[b] = 0;
+            for (q = 0; q < nq; q++) cnt[(int)rf[AEROEL__RF * (size_t)q + 4] + 1]++;
+            for (b = 1; b <= nb; b++) cnt[b] += cnt[b - 1];
             for (q = 0; q < nq; q++) {
-                const double *f = rf + 4 * (size_t)q;
-                int c = (int)f[0];
-                if (f[2] != 0.0) {
-                    double sum = p[c] + f[1] * p[c + 1] + f[2] * p[c + 2];
-                    p[c] -= sum * f[3];
-                    p[c + 1] -= sum * f[3] * f[1];
-                    p[c + 2] -= sum * f[3] * f[2];
-                } else {
-                    double sum = p[c] + f[1] * p[c + 1];
-                    p[c] -= sum * f[3];
-                    p[c + 1] -= sum * f[3] * f[1];
-                }
+                const double *f = rf + AEROEL__RF * (size_t)q;
+                memcpy(rb + AEROEL__RF * (size_t)cnt[(int)f[4]]++, f, sizeof(double) * AEROEL__RF);
+            }
+        }
+        /* the rows i1..kw0-1 from the right, AEROEL__QRSWEEP_NC rows at a
+         * time: their columns kw0..kw1 copied transposed into buf, so
+         * that the reflectors act on contiguous rows there as from the
+         * left (the same operations in the same order as row by row) */
+        for (j = i1; j < kw0; j += AEROEL__QRSWEEP_NC) {
+            int nr = kw0 - j < AEROEL__QRSWEEP_NC ? kw0 - j : AEROEL__QRSWEEP_NC, wc = kw1 - kw0 + 1, r, c;
+            for (r = 0; r < nr; r++) {
+                const double *p = &AEROEL__H(j + r, kw0);
+                for (c = 0; c < wc; c++) buf[(size_t)c * (size_t)nr + (size_t)r] = p[c];
+            }
+            aeroel__refl_seq_left(nq, rb, buf, nr, kw0, 0, nr - 1);
+            for (r = 0; r < nr; r++) {
+                double *p = &AEROEL__H(j + r, kw0);
+                for (c = 0; c < wc; c++) p[c] = buf[(size_t)c * (size_t)nr + (size_t)r];
             }
         }
         /* columns kw1+1..i2 of H and zlo..zhi of Z^T from the left, in
          * blocks */
         for (j = kw1 + 1; j <= i2; j += AEROEL__QRSWEEP_NC)
-            aeroel__refl_seq_left(nq, rf, h, ldh, j, j + AEROEL__QRSWEEP_NC - 1 < i2 ? j + AEROEL__QRSWEEP_NC - 1 : i2);
+            aeroel__refl_seq_left(nq, rb, h, ldh, 0, j, j + AEROEL__QRSWEEP_NC - 1 < i2 ? j + AEROEL__QRSWEEP_NC - 1 : i2);
         if (z)
             for (j = zlo; j <= zhi; j += AEROEL__QRSWEEP_NC)
-                aeroel__refl_seq_left(nq, rf, z, ldz, j, j + AEROEL__QRSWEEP_NC - 1 < zhi ? j + AEROEL__QRSWEEP_NC - 1 : zhi);
+                aeroel__refl_seq_left(nq, rb, z, ldz, 0, j, j + AEROEL__QRSWEEP_NC - 1 < zhi ? j + AEROEL__QRSWEEP_NC - 1 : zhi);
     }
 #undef AEROEL__H
 }
 
 /* Parameters by the size nh of the block, chosen by measurement (random
- * and aero matrices, n = 100..800, against aeroel__hqr2 on the same
- * Hessenberg matrix): the double-shift code is as fast or faster below
- * AEROEL__MSQR_NMIN_T rows when the Schur form and vectors are wanted and
- * below AEROEL__MSQR_NMIN_E for eigenvalues only (measured ratios
- * multishift / double shift at n = 200, 300, 400, 800: 0.94, 0.84, 0.73,
- * 0.47 with vectors, 1.09, 1.01, 0.88, 0.65 without). Above, nsh ~ nh / 12
+ * and aero matrices, n = 100..800, the drivers' times): the double-shift
+ * code is as fast or faster below AEROEL__MSQR_NMIN_T rows when the Schur
+ * form and vectors are wanted and below AEROEL__MSQR_NMIN_E for
+ * eigenvalues only. Since the sweep's updates above the window run
+ * vectorised (transposed copies) and in pairs, the multishift code wins
+ * from ~80 rows (LAPACK's NMIN is 75): aeroel_eig at n = 200, 300, 400
+ * took 15.2, 43.1, 92.8 ms with the crossover at 80 against 17.8, 45.2,
+ * ~99 at 200; aeroel_eigvals 7.5, 20.2, 42.6 ms with it at 120 against
+ * 8.4, 24.8, ~50 at 350 (random matrices, minima of 4-8 runs; a shared
+ * machine). Above, nsh ~ nh / 12
  * shifts a sweep (at most 64) and an AED window of as many rows: LAPACK's
  * choice (about nh / log2 nh, windows 1.5 times larger above 500) was
  * 5-10 % slower here, since its matrix products, which favour long chains
  * and large windows, run no faster than the row kernels in this build. A
  * sweep follows an AED that deflated fewer than AEROEL__NIBBLE % of the
  * window. */
-#define AEROEL__MSQR_NMIN_T 200
-#define AEROEL__MSQR_NMIN_E 350
+#define AEROEL__MSQR_NMIN_T 80
+#define AEROEL__MSQR_NMIN_E 120
 #define AEROEL__NIBBLE 14
 static int aeroel__msqr_nsh(int nh)
 {
-    int ns = nh < 150 ? 10 : nh < 768 ? nh / 12 : 64;
+    int ns = nh < 150 ? 10 : nh < 768 ? nh / 12 : AEROEL__MSQR_NSHMAX;
     if (ns < 2) ns = 2;
     return ns - ns % 2;
 }
@@ -7081,7 +7201,7 @@ static void aeroel__schur_vectors(int n, double *t, int ldt,
                                   double *q, int ldq, double *work, int blocked)
 {
     const double smlnum = AEROEL__SAFMIN * ((double)n / AEROEL__EPS);
-    double *xr = work, *xi = work + n, tmax = 0.0, xbig;
+    double *xr = work, *xi = work + n, *acc = blocked ? work + 2 * (size_t)n : NULL, tmax = 0.0, xbig, xm;
     int i, j, k, r;
     for (i = 0; i < n; i++)
         for (k = i > 0 ? i - 1 : 0; k < n; k++)
@@ -7105,28 +7225,46 @@ static void aeroel__schur_vectors(int n, double *t, int ldt,
             else { xr[j] = 1.0; xi[j0] = li / c; }
         }
         /* back-substitution, rows j0-1 down to 0, a 2x2 block at a time
-         * where t has a nonzero subdiagonal */
+         * where t has a nonzero subdiagonal; xm bounds max |x_i| (|xr| +
+         * |xi|) over the rows done */
+        xm = 1.0 + fabs(xi[j]) + fabs(xi[j0]);
         for (k = j0 - 1; k >= 0;) {
             int kb = (k > 0 && t[(size_t)k * (size_t)ldt + (size_t)k - 1] != 0.0) ? 2 : 1;
             int k0 = k - kb + 1, ii;
             double br[2], bi[2], scl;
             for (ii = 0; ii < kb; ii++) {
                 const double *row = t + (size_t)(k0 + ii) * (size_t)ldt;
-                br[ii] = -aeroel__dot(j - k, row + k + 1, xr + k + 1);
-                bi[ii] = cplx ? -aeroel__dot(j - k, row + k + 1, xi + k + 1) : 0.0;
+                if (acc && cplx) {
+                    aeroel__dot2v(j - k, xr + k + 1, xi + k + 1, row + k + 1, acc);
+                    br[ii] = -(acc[0] + acc[1]);
+                    bi[ii] = -(acc[2] + acc[3]);
+                } else if (acc) {
+                    aeroel__dotv(j - k, row + k + 1, xr + k + 1, acc);
+                    br[ii] = -((acc[0] + acc[2]) + (acc[1] + acc[3]));
+                    bi[ii] = 0.0;
+                } else {
+                    br[ii] = -aeroel__dot(j - k, row + k + 1, xr + k + 1);
+                    bi[ii] = cplx ? -aeroel__dot(j - k, row + k + 1, xi + k + 1) : 0.0;
+                }
             }
             aeroel__small_solve(kb, t + (size_t)k0 * (size_t)ldt + k0, ldt, lr, li, smin,
                                 xbig, br, bi, &scl);
-            if (scl != 1.0)
+            if (scl != 1.0) {
                 for (i = k + 1; i <= j; i++) { xr[i] *= scl; xi[i] *= scl; }
-            for (ii = 0; ii < kb; ii++) { xr[k0 + ii] = br[ii]; xi[k0 + ii] = bi[ii]; }
+                xm *= scl;
+            }
+            for (ii = 0; ii < kb; ii++) {
+                xr[k0 + ii] = br[ii];
+                xi[k0 + ii] = bi[ii];
+                if (fabs(br[ii]) + fabs(bi[ii]) > xm) xm = fabs(br[ii]) + fabs(bi[ii]);
+            }
             k -= kb;
-            {   /* keep x below 1e100, so that the next scale factor cannot
-                   underflow (defective eigenvalues make x grow fast) */
-                double m = 0.0;
-                for (i = k + 1; i <= j; i++) if (fabs(xr[i]) + fabs(xi[i]) > m) m = fabs(xr[i]) + fabs(xi[i]);
-                if (m > 1e100)
-                    for (i = k + 1; i <= j; i++) { xr[i] /= m; xi[i] /= m; }
+            /* keep x below 1e100, so that the next scale factor cannot
+               underflow (defective eigenvalues make x grow fast); xm
+               exceeds max |x_i| by rounding at most */
+            if (xm > 1e100) {
+                for (i = k + 1; i <= j; i++) { xr[i] /= xm; xi[i] /= xm; }
+                xm = 1.0;
             }
         }
         /* scale x to max modulus 1, then v = Q x into columns j0..j */
@@ -7375,6 +7513,38 @@ static double aeroel__eig_residual(int n, const double *a, const double *wr, con
     return sqrt(res);
 }
 
+/* The residuals |A x - lambda x| of all eigenpairs of (wr, wi, v) into
+ * res (a pair's in both its entries), as aeroel__eig_residual: R = A V by
+ * a matrix product into r (n x n), then each row's contributions added to
+ * the columns' sums. ws: AEROEL__GEMM_WS doubles. */
+static void aeroel__eig_resid_all(int n, const double *a, const double *wr, const double *wi,
+                                  const double *v, int ldv, double *r, double *res, double *ws)
+{
+    size_t nn = (size_t)n * (size_t)n, i;
+    int j, k;
+    for (i = 0; i < nn; i++) r[i] = 0.0;
+    aeroel__gemm(n, n, n, 1.0, a, n, 1, v, ldv, 1, r, n, ws);
+    for (j = 0; j < n; j++) res[j] = 0.0;
+    for (k = 0; k < n; k++) {
+        const double *vk = v + (size_t)k * (size_t)ldv, *rk = r + (size_t)k * (size_t)n;
+        for (j = 0; j < n; j++) {
+            if (wi[j] != 0.0 && j + 1 < n) {
+                double rr = rk[j] - (wr[j] * vk[j] - wi[j] * vk[j + 1]);
+                double ri = rk[j + 1] - (wr[j] * vk[j + 1] + wi[j] * vk[j]);
+                res[j] += rr * rr + ri * ri;
+                j++;
+            } else {
+                double rr = rk[j] - wr[j] * vk[j];
+                res[j] += rr * rr;
+            }
+        }
+    }
+    for (j = 0; j < n; j++) {
+        res[j] = sqrt(res[j]);
+        if (wi[j] != 0.0 && j + 1 < n) { res[j + 1] = res[j]; j++; }
+    }
+}
+
 AEROEL_DEF int aeroel_eigvals(int n, double *a, int lda, double *wr, double *wi)
 {
     return aeroel__eigvals_al(NULL, n, a, lda, wr, wi);
@@ -7383,18 +7553,19 @@ AEROEL_DEF int aeroel_eigvals(int n, double *a, int lda, double *wr, double *wi)
 static int aeroel__eig_al(const aeroel_allocator *al, int n, const double *a, int lda, double *wr,
                           double *wi, double *v, int ldv)
 {
-    double *h, *hs, *ws, *v2 = NULL, tol;
+    double *h, *hs, *ws, *res, *v2 = NULL, tol;
     int *perm, i, j, st, e, bad = 0;
     size_t nn;
     if (!a || !wr || !wi || !v) return AEROEL_ERR_NULL;
     if (ldv < n) return AEROEL_ERR_SIZE;
     if ((st = aeroel__eig_check(n, a, lda)) != AEROEL_OK) return st;
     nn = (size_t)n * (size_t)n;
-    h = (double *)aeroel__alloc(al, sizeof(double) * (2 * nn + 2 * (size_t)n + aeroel__eig_ws(n)));
+    h = (double *)aeroel__alloc(al, sizeof(double) * (2 * nn + 3 * (size_t)n + aeroel__eig_ws(n)));
     perm = (int *)aeroel__alloc(al, sizeof(int) * (size_t)n);
     if (!h || !perm) { if (h) aeroel__free(al, h); if (perm) aeroel__free(al, perm); return AEROEL_ERR_NOMEM; }
     hs = h + nn;
-    ws = hs + nn;
+    res = hs + nn;
+    ws = res + n;
     /* always to max|a| ~ 1: the back-substitution's overflow guards then
        hold for defective eigenvalues too (it once returned NaN vectors for a
        nilpotent matrix with an entry of 1e60) */
@@ -7414,14 +7585,26 @@ static int aeroel__eig_al(const aeroel_allocator *al, int n, const double *a, in
      * the accurate eigenvalue on the unbalanced matrix recompute it (a
      * backward-stable solve: residual ~ eps max|a|); kept if better. */
     tol = 1e-10 * n;
-    /* The check costs 2 n^3 flops (a fifth of the solve at n = 800), and it
-     * is always made: a bound from the balancing, kappa(D) ||B||_F, once let
-     * it be skipped, but the vectors of back substitution through D carry
-     * no such guarantee (a fuzzed 8 x 8 matrix with subnormal couplings:
-     * residual 0.29 max|a| for a simple, well separated eigenvalue) */
-    for (j = 0; st == AEROEL_OK && j < n; j++) {
-        if (aeroel__eig_residual(n, hs, wr, wi, v, ldv, j) > tol) bad++;
-        if (wi[j] != 0.0) j++;
+    /* The check costs 2 n^3 flops, and it is always made: a bound from the
+     * balancing, kappa(D) ||B||_F, once let it be skipped, but the vectors
+     * of back substitution through D carry no such guarantee (a fuzzed
+     * 8 x 8 matrix with subnormal couplings: residual 0.29 max|a| for a
+     * simple, well separated eigenvalue). Above AEROEL__HESS_NX + 1 rows
+     * A V is one matrix product into h (free now), the residuals of all
+     * columns then summed row by row (aeroel__eig_resid_all). */
+    if (st == AEROEL_OK) {
+        if (n - 1 > AEROEL__HESS_NX) {
+            aeroel__eig_resid_all(n, hs, wr, wi, v, ldv, h, res, ws);
+        } else {
+            for (j = 0; j < n; j++) {
+                res[j] = aeroel__eig_residual(n, hs, wr, wi, v, ldv, j);
+                if (wi[j] != 0.0 && j + 1 < n) { res[j + 1] = res[j]; j++; }
+            }
+        }
+        for (j = 0; j < n; j++) {
+            if (res[j] > tol) bad++;
+            if (wi[j] != 0.0 && j + 1 < n) j++;
+        }
     }
     if (st == AEROEL_OK && bad) {
         aeroel__cx *T = (aeroel__cx *)aeroel__alloc(al, sizeof(aeroel__cx) * (nn + (size_t)n));
@@ -7430,7 +7613,7 @@ static int aeroel__eig_al(const aeroel_allocator *al, int n, const double *a, in
         if (!v2) { aeroel__free(al, T); st = AEROEL_ERR_NOMEM; goto done; }
         for (j = 0; j < n; j++) {
             int w = wi[j] != 0.0 ? 2 : 1, it, k;
-            double r1 = aeroel__eig_residual(n, hs, wr, wi, v, ldv, j);
+            double r1 = res[j];
             const double shift = AEROEL__EPS;
             for (it = 0; it < 2 && r1 > tol; it++) {
                 aeroel__cx *x = T + nn;

@@ -214,9 +214,10 @@ static void similar(int n, const double *d, double *a)
 }
 
 /* the drivers on a with known eigenvalues (tr, ti): eigenvalues of both
- * drivers within tol ||A||_F, eig and eigvals the same (same arithmetic on
- * the active block: 1e-13 ||A|| as in tests/test_eig.c), eigenpair
- * residuals <= 1e-12 */
+ * drivers within tol ||A||_F, eig and eigvals the same (1e-13 ||A|| as in
+ * tests/test_eig.c: backward-stable paths, the multishift one with or
+ * without the Schur form, or the double-shift one, on eigenvalues of
+ * condition ~1), eigenpair residuals <= 1e-12 */
 static void known(const char *name, int n, const double *a, const double *tr, const double *ti, double tol)
 {
     static double h[BN * BN], v[BN * BN];
@@ -664,6 +665,48 @@ static void test_wings(void)
            "residuals <= %.2e n eps\n", nmin, nmax, dworst, worst, rworst);
 }
 
+/* aeroel_eig's residual check above the crossover (aeroel__eig_resid_all,
+ * one product A V) against the column-by-column one (aeroel__eig_residual)
+ * on the eigenpairs of an aero matrix, v with padding (ldv > n), and two
+ * pairs spoilt (a real and a complex one: residual ~ 1e-3) so that the
+ * check must see them. The two sum in other orders: they agree to ~ n eps
+ * max|a| |v| absolutely (1e-13 here) */
+static void test_resid_all(void)
+{
+    enum { RN = 150, RLD = 157 };
+    static double a[RN * RN], v[RN * RLD], r[RN * RN], ws[AEROEL__GEMM_WS];
+    double wr[RN], wi[RN], res[RN], d = 0.0, big = 0.0;
+    int j, jr = -1, jc = -1;
+    TEST_GROUP("eig, the residual check by one product A V against column by column");
+    bseed = 4242;
+    make_aero(50, 50, a);
+    CHECK_STATUS(aeroel_eig(RN, a, RN, wr, wi, v, RLD), AEROEL_OK);
+    for (j = 0; j < RN; j++) {   /* spoil the first real and the first complex vector */
+        if (wi[j] == 0.0 && jr < 0) jr = j;
+        if (wi[j] != 0.0 && jc < 0) jc = j;
+        if (wi[j] != 0.0) j++;
+    }
+    CHECK(jr >= 0 && jc >= 0, "resid: a real and a complex eigenvalue (%d, %d)", jr, jc);
+    if (jr < 0 || jc < 0) return;
+    v[5 * RLD + jr] += 1e-3;
+    v[7 * RLD + jc + 1] -= 1e-3;
+    aeroel__eig_resid_all(RN, a, wr, wi, v, RLD, r, res, ws);
+    for (j = 0; j < RN; j++) {
+        double rj = aeroel__eig_residual(RN, a, wr, wi, v, RLD, j);
+        if (fabs(rj - res[j]) > d) d = fabs(rj - res[j]);
+        if (j != jr && j != jc && j != jc + 1 && res[j] > big) big = res[j];
+        if (wi[j] != 0.0) {
+            CHECK(res[j + 1] == res[j], "resid: pair %d has one residual", j);
+            j++;
+        }
+    }
+    CHECK(d <= 1e-13, "resid: product and column-wise residuals differ by %.3g", d);
+    CHECK(res[jr] > 1e-4 && res[jc] > 1e-4, "resid: spoilt vectors seen (%.3g, %.3g)", res[jr], res[jc]);
+    CHECK(big < 1e-12, "resid: the other residuals %.3g", big);
+    printf("   n = %d: product vs column-wise %.2e; spoilt %.2e %.2e, others <= %.2e\n", RN, d, res[jr],
+           res[jc], big);
+}
+
 int main(void)
 {
     static double a[BN * BN], d[BN * BN];
@@ -716,6 +759,32 @@ int main(void)
     for (i = 0; i < n; i++) { tr[i] = cos(2.0 * BPI * i / n); ti[i] = sin(2.0 * BPI * i / n); }
     /* ||A||_F = sqrt(n); eigenvalue errors ~ n eps: 1e-12 ||A|| */
     known("companion x^n - 1", n, a, tr, ti, 1e-12);
+    /* a Jordan block J_150(0.5) plus a random strictly upper part
+     * (triangular: the eigenvalue 0.5 150 times, exactly): the blocked
+     * back-substitution grows x by ~1/smin a row, so its rescaling below
+     * 1e100 and its scale factors act; the vectors must come back finite
+     * with residuals of a backward-stable solve. Then the same hidden by a
+     * similarity: the eigenvalues scatter by ~eps^(1/150), so two
+     * backward-stable paths (eig, eigvals) need not agree to better than
+     * that; residuals only, bound 1e-12 as in known() */
+    n = 150;
+    memset(d, 0, sizeof(double) * n * n);
+    for (i = 0; i < n; i++) {
+        d[i * n + i] = 0.5;
+        for (j = i + 1; j < n; j++) d[i * n + j] = j == i + 1 ? 1.0 : 0.1 * brnd();
+        tr[i] = 0.5;
+        ti[i] = 0.0;
+    }
+    known("Jordan block J(0.5) + upper", n, d, tr, ti, 1e-15);
+    similar(n, d, a);
+    {
+        static double vj[BN * BN];
+        double wr[BN], wi[BN], r;
+        CHECK_STATUS(aeroel_eig(n, a, n, wr, wi, vj, n), AEROEL_OK);
+        r = vec_res(n, a, wr, wi, vj);
+        CHECK(r <= 1e-12, "Jordan block, similar: eigenpair residual %.3g", r);
+        printf("   Jordan block J(0.5) + upper, similar n = %d: residual %.2e\n", n, r);
+    }
     /* the bench's aero matrices at n = 200 and 300 (residuals only) */
     bseed = 977;
     make_aero(70, 60, a);
@@ -723,6 +792,7 @@ int main(void)
     make_aero(110, 80, a);
     known("aero", 300, a, NULL, NULL, 0.0);
 
+    test_resid_all();
     test_multishift();
     test_wings();
 
