@@ -7612,10 +7612,14 @@ static int aeroel__eig_al(const aeroel_allocator *al, int n, const double *a, in
         v2 = (double *)aeroel__alloc(al, sizeof(double) * 2 * (size_t)n);
         if (!v2) { aeroel__free(al, T); st = AEROEL_ERR_NOMEM; goto done; }
         for (j = 0; j < n; j++) {
-            int w = wi[j] != 0.0 ? 2 : 1, it, k;
+            int w = wi[j] != 0.0 ? 2 : 1, it, k, start;
             double r1 = res[j];
             const double shift = AEROEL__EPS;
+            /* a second, unrelated start where the first leaves the residual
+               above tol: any fixed start can be orthogonal to a left vector */
+            for (start = 0; start < 2 && r1 > tol; start++)
             for (it = 0; it < 2 && r1 > tol; it++) {
+                unsigned long long lcg = 0x9E3779B97F4A7C15ULL;   /* start 1: an LCG's values in [1, 2) */
                 aeroel__cx *x = T + nn;
                 double nrm = 0.0, r2, xr[2];
                 for (i = 0; i < n; i++) {
@@ -7631,8 +7635,14 @@ static int aeroel__eig_al(const aeroel_allocator *al, int n, const double *a, in
                        (1, -1, -1, 1) on equally spaced rows, which a fuzzed
                        8 x 8 matrix had for its eigenvalue 8, whose vector
                        then stayed wrong (tests/fuzz/regress/linalg) */
-                    x[i] = it ? aeroel__cxv(v[(size_t)i * (size_t)ldv + (size_t)j], w == 2 ? v[(size_t)i * (size_t)ldv + (size_t)j + 1] : 0.0)
-                              : aeroel__cxv(1.0 + 0.5 * sqrt((double)i + 2.0), 0.0);
+                    if (it)
+                        x[i] = aeroel__cxv(v[(size_t)i * (size_t)ldv + (size_t)j], w == 2 ? v[(size_t)i * (size_t)ldv + (size_t)j + 1] : 0.0);
+                    else if (start == 0)
+                        x[i] = aeroel__cxv(1.0 + 0.5 * sqrt((double)i + 2.0), 0.0);
+                    else {
+                        lcg = lcg * 6364136223846793005ULL + 1442695040888963407ULL;
+                        x[i] = aeroel__cxv(1.0 + (double)(lcg >> 11) * (1.0 / 9007199254740992.0), 0.0);
+                    }
                 }
                 /* pivots below eps max|a| (max|a| ~ 1 here) are raised to it */
                 if (aeroel__cx_solve(n, T, 1, x, AEROEL__EPS) != AEROEL_OK) break;
