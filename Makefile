@@ -27,7 +27,7 @@ $(B):
 $(B)/obj:
 	@mkdir -p $(B)/obj
 
-$(IMPL): tests/aeroel_impl.c aeroel.h | $(B)
+$(IMPL): tests/aeroel_impl.c tests/eig_internals.h aeroel.h | $(B)
 	$(CC) $(CFLAGS) -c tests/aeroel_impl.c -o $@
 
 $(B)/structure: examples/structure.c aeroel.h | $(B)
@@ -77,9 +77,10 @@ $(B)/manual-cpp: examples/manual.c aeroel.h | $(B)
 	-$(CXX) -x c++ -std=c++11 -O0 -Wall -Wextra -pedantic -Werror -I. examples/manual.c -o $@ $(LDLIBS)
 
 # the eigensolver's blocked paths against the unblocked ones (static
-# functions of aeroel.h, hence a program with its own implementation)
-$(B)/eig-blocked-check: tests/test_eig_blocked.c tests/test.h aeroel.h examples/aeroel_cli.h | $(B)
-	$(CC) $(CFLAGS) tests/test_eig_blocked.c -o $@ $(LDLIBS)
+# functions of aeroel.h, reached through the shared build's wrappers of
+# tests/eig_internals.h)
+$(B)/eig-blocked-check: tests/test_eig_blocked.c tests/eig_internals.h tests/test.h aeroel.h examples/aeroel_cli.h $(IMPL) | $(B)
+	$(CC) $(CFLAGS) $(SEP) tests/test_eig_blocked.c $(IMPL) -o $@ $(LDLIBS)
 
 $(B)/svg-check: tests/test_svg.c $(CLI_DEPS) $(IMPL) | $(B)
 	$(CC) $(CFLAGS) $(SEP) tests/test_svg.c $(IMPL) -o $@ $(LDLIBS)

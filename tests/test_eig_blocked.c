@@ -11,7 +11,27 @@
  * differ only in rounding give eigenvalues within kappa c n eps ||A||, with
  * eigenvalue condition numbers kappa below ~1e3 for these matrices: 1e-10
  * ||A||. */
+#ifdef AEROEL_SEPARATE_IMPL
+/* make: linked to the shared build, the internals through its wrappers */
+#include "eig_internals.h"
+#define aeroel__aed aeroel_test_aed
+#define aeroel__balance aeroel_test_balance
+#define aeroel__eig_resid_all aeroel_test_eig_resid_all
+#define aeroel__eig_residual aeroel_test_eig_residual
+#define aeroel__form_q aeroel_test_form_q
+#define aeroel__hess_ws aeroel_test_hess_ws
+#define aeroel__hessenberg aeroel_test_hessenberg
+#define aeroel__hessenberg_unblocked aeroel_test_hessenberg_unblocked
+#define aeroel__hqr aeroel_test_hqr
+#define aeroel__hqr2 aeroel_test_hqr2
+#define aeroel__hqr_ms aeroel_test_hqr_ms
+#define aeroel__schur_vectors aeroel_test_schur_vectors
+#define aeroel__swap_blocks aeroel_test_swap_blocks
+#define aeroel__transpose aeroel_test_transpose
+#define AEROEL__GEMM_WS 131072   /* a bound for the workspaces below, checked in main */
+#else
 #define AEROEL_IMPLEMENTATION
+#endif
 #include "test.h"
 #include "../examples/aeroel_cli.h"
 #include <stdlib.h>
@@ -713,6 +733,14 @@ int main(void)
     double tr[BN], ti[BN];
     int n, i, j;
 
+#ifdef AEROEL_SEPARATE_IMPL
+    if (aeroel_test_gemm_ws() > AEROEL__GEMM_WS) {   /* the workspaces would be too small */
+        printf("the library's matrix-product workspace (%lu doubles) exceeds this test's bound %d\n",
+               (unsigned long)aeroel_test_gemm_ws(), AEROEL__GEMM_WS);
+        printf("0 passed, 1 failed\n");
+        return 1;
+    }
+#endif
     TEST_GROUP("eig, blocked paths: Hessenberg, Q and V = Q X against the unblocked ones");
     bseed = 42;
     for (n = 98; n <= 320; n += 111) {   /* 98 (just above the crossover), 209, 320 */
