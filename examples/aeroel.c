@@ -543,9 +543,11 @@ static int cmd_flutter(const opts *o, const cli_wing *w, cli_model *m)
     printf("density = %.6g\nspeed_of_sound = %.6g\naero = %s\n", m->density, m->speed_of_sound,
            cli_aero_name(m->wing.model));
     printf("method = %s\n", o->pk ? "pk" : "state-space");
-    if (o->pk && mdiv >= sr.mach_from && mdiv <= sr.mach_to && (r.type == AEROEL_STABLE || mdiv < r.mach))
-        printf("note = p-k finds flutter only: static divergence comes first, at M = %.6g "
-               "('aeroel divergence')\n", mdiv);
+    /* also below M0: the wing is then divergent over the whole range, and
+       'type = none' alone would read as stable */
+    if (o->pk && mdiv <= sr.mach_to && (r.type == AEROEL_STABLE || mdiv < r.mach))
+        printf("note = p-k finds flutter only: static divergence comes first, at M = %.6g%s "
+               "('aeroel divergence')\n", mdiv, mdiv < sr.mach_from ? ", below --from" : "");
     if (r.type == AEROEL_STABLE) {
         printf("note = no %s for %g <= M <= %g\n", o->pk ? "flutter" : "instability", sr.mach_from, sr.mach_to);
         return 0;

@@ -239,6 +239,13 @@ if [ -f "$f" ]; then
     check "goland p-k: method = pk" grep -q "^method = pk" "$T/o"
     "$AEROEL" flutter "$f" --method pk --aero compressible >"$T/o" 2>"$T/e"
     check "goland p-k, Possio: 137.3 m/s" awk '$1 == "speed" { exit !($3 > 136.9 && $3 < 137.7) }' "$T/o"
+    # p-k is flutter only: a wing divergent below --from (Table 5's -30 deg
+    # ply at -40 deg sweep diverges at M 0.0977) is not stable; 'type = none'
+    # came without the note (it was said only for 0.1 <= M_D <= M1)
+    _w="$WINGS/table5_m30_sweep_m40.ini"
+    "$AEROEL" flutter "$_w" --method pk --from 0.1 --to 0.15 >"$T/o" 2>"$T/e"
+    check "p-k: divergence below --from said (M 0.0977)" \
+        grep -q "^note = p-k finds flutter only: static divergence comes first, at M = 0.0977.*below --from" "$T/o"
     run "$T/o" "$T/e" flutter "$f" --method bogus; rc=$?
     check "--method bogus is a usage error" [ $rc -eq 2 ]
     run "$T/o" "$T/e" modes "$f" --method pk; rc=$?
