@@ -1031,7 +1031,8 @@ AEROEL_DEF int aeroel_vg(aeroel_aeroelastic *ae, const aeroel_flow *flow,
 /* The root that becomes static divergence, for the V-g: found where it is
  * zero, at the divergence Mach number of aeroel_divergence (*mach_div, may
  * be NULL), and followed from there down and up the requested Mach numbers
- * by eigenvector correlation (steps of at most 0.02). Below divergence it is
+ * by eigenvector correlation and, among the roots that correlate, nearness
+ * to the linear prediction (steps of at most 0.02). Below divergence it is
  * usually a real root that starts as an aerodynamic lag root, which is why
  * the tracking of the natural modes does not meet it. sigma, omega (nmach
  * each): its eigenvalue; all NaN when the wing does not diverge within the
@@ -8185,7 +8186,7 @@ static int aeroel__vg_static(aeroel_aeroelastic *ae, double density, double spee
                              double *mach_div)
 {
     aeroel_flow f;
-    double *A, *V, *wr, *wi, *x0r, *x0i, *tr, *ti, *br, *bi, md = INFINITY, ud, top = 0.0;
+    double *A, *V, *wr, *wi, *x0r, *x0i, *tr, *ti, *br, *bi, md = INFINITY, ud, top = 0.0, l0;
     int ns, s_, im, side, i;
     AEROEL__TRY(aeroel__need_ae(ae));
     AEROEL__TRY(aeroel__need_ptr(&ae->error, mach, "mach"));
@@ -8216,13 +8217,31 @@ static int aeroel__vg_static(aeroel_aeroelastic *ae, double density, double spee
     if ((s_ = aeroel_state_matrix(ae, &f, A, ns)) != AEROEL_OK) goto done;
     if ((s_ = aeroel__eig_al(&ae->alloc, ns, A, ns, wr, wi, V, ns)) != AEROEL_OK) goto done;
     i = aeroel__nearest(ns, wr, wi, 0.0, 0.0);
+    l0 = wr[i];
     aeroel__column(ns, V, ns, wi, i, x0r, x0i);
     /* followed outwards, below the divergence point downwards, above it
-       upwards, in steps of at most 0.02 */
+       upwards, in steps of at most 0.02. The correlation alone does not
+       decide: the static mode is shared by two real roots, the one crossing
+       zero and one born from a lag root, whose state vectors are alike
+       (MAC 0.96 and 0.97 with the root at M_D for the Table 5 wing, M_D
+       0.1065, at 0.125: the wrong one, -0.39, won, and the V-g with 35
+       points found no divergence). So among the roots that correlate
+       (MAC >= 0.5) the one nearest the linear prediction continues it; the
+       first prediction from the root nearest zero 1e-4 in M outwards. */
     for (side = -1; side <= 1; side += 2) {
-        double mcur = md;
+        double mcur = md, lp = l0, lpi = 0.0, mp = md, slr = 0.0, sli = 0.0, le;
         memcpy(tr, x0r, sizeof(double) * (size_t)ns);
         memcpy(ti, x0i, sizeof(double) * (size_t)ns);
+        f.mach = md + side * 1e-4;
+        if (aeroel__check_flow(ae, &f) == AEROEL_OK) {
+            int c0;
+            if ((s_ = aeroel_state_matrix(ae, &f, A, ns)) != AEROEL_OK) goto done;
+            if ((s_ = aeroel__eigvals_al(&ae->alloc, ns, A, ns, br, bi)) != AEROEL_OK) goto done;
+            c0 = aeroel__nearest(ns, br, bi, 0.0, 0.0);
+            le = br[c0];
+            slr = (le - lp) / (f.mach - md);
+            sli = bi[c0] / (f.mach - md);
+        }
         for (;;) {
             int inext = -1, nsub, sub;
             double mnext = side < 0 ? -INFINITY : INFINITY;
@@ -8235,20 +8254,26 @@ static int aeroel__vg_static(aeroel_aeroelastic *ae, double density, double spee
             nsub = (int)ceil(fabs(mnext - mcur) / 0.02);
             if (nsub < 1) nsub = 1;
             for (sub = 1; sub <= nsub; sub++) {
-                double best = -1.0;
-                int c, bc = -1;
+                double best = -1.0, dbest = INFINITY, pr, pi_;
+                int c, bc = -1, bn = -1;
                 f.mach = mcur + (mnext - mcur) * sub / nsub;
+                pr = lp + slr * (f.mach - mp); pi_ = fabs(lpi + sli * (f.mach - mp));
                 if ((s_ = aeroel_state_matrix(ae, &f, A, ns)) != AEROEL_OK) goto done;
                 if ((s_ = aeroel__eig_al(&ae->alloc, ns, A, ns, wr, wi, V, ns)) != AEROEL_OK) goto done;
                 for (c = 0; c < ns; c++) {
-                    double q;
+                    double q, d;
                     if (wi[c] < 0.0) continue;
                     aeroel__column(ns, V, ns, wi, c, br, bi);
                     q = aeroel__mac(ns, NULL, tr, ti, br, bi);
                     if (q > best) { best = q; bc = c; }
+                    d = hypot(wr[c] - pr, wi[c] - pi_);
+                    if (q >= 0.5 && d < dbest) { dbest = d; bn = c; }
                 }
+                if (bn >= 0) bc = bn;
                 if (bc < 0) { s_ = AEROEL_ERR_NOCONV; goto done; }
                 aeroel__column(ns, V, ns, wi, bc, tr, ti);
+                slr = (wr[bc] - lp) / (f.mach - mp); sli = (wi[bc] - lpi) / (f.mach - mp);
+                lp = wr[bc]; lpi = wi[bc]; mp = f.mach;
                 if (sub == nsub)
                     for (im = 0; im < nmach; im++)
                         if (mach[im] == mnext) { sigma[im] = wr[bc]; omega[im] = wi[bc]; }

@@ -748,6 +748,9 @@ typedef struct vg_findings {
     double floor_;              /* sigma at or below this is the eigensolver's
                                    round-off, not growth (1/s) */
     double mdiv;                /* aeroel_divergence's Mach number (input) */
+    int dat;                    /* the divergence root's sample after its
+                                   crossing, -1 none (0: divergent at the
+                                   first point) */
 } vg_findings;
 
 static void vg_find(const cli_model *m, int n, int nk, const double *mach, const double *sig,
@@ -774,7 +777,8 @@ static void vg_find(const cli_model *m, int n, int nk, const double *mach, const
         }
         if (i >= 0 && mc < v->mfirst) { v->mfirst = mc; v->first = k; }
     }
-    v->md = first_crossing(n, mach, ds, 1, v->floor_, &v->md) >= 0 ? v->md : INFINITY;
+    v->dat = first_crossing(n, mach, ds, 1, v->floor_, &v->md);
+    if (v->dat < 0) v->md = INFINITY;
     /* the root is zero at the divergence Mach number itself (it is followed
        from there): that, not the interpolation between the points */
     if (v->md < INFINITY && v->mdiv >= mach[0] && v->mdiv <= mach[n - 1]) v->md = v->mdiv;
@@ -813,7 +817,9 @@ static void vg_summary(const opts *o, const cli_wing *w, const cli_model *m, int
                    v->name[k], k + 1, v->wn[k], v->mc[k], v->mc[k] * m->speed_of_sound, v->wc[k]);
         }
     }
-    if (v->md < INFINITY)
+    if (v->dat == 0)   /* already positive: divergent from the first point */
+        printf("  divergence root: positive from the first point, M %g (zero at M %.4g)\n", mach[0], v->mdiv);
+    else if (v->md < INFINITY)
         printf("  divergence root: crosses zero at M %.4g (%.4g m/s)\n", v->md, v->md * m->speed_of_sound);
     else
         printf("  divergence root: no crossing in this range\n");
@@ -821,6 +827,8 @@ static void vg_summary(const opts *o, const cli_wing *w, const cli_model *m, int
         printf("  structure only (aero = none): no aerodynamic forces; the branches are the\n"
                "  natural modes, undamped (sigma at the eigensolver's round-off)\n");
     if (v->first == -1) printf("  first instability: none in this range\n");
+    else if (v->first == -2 && v->dat == 0)
+        printf("  first instability: divergence, at M %.4g below the first point\n", v->mdiv);
     else if (v->first == -2) printf("  first instability: divergence near M %.4g\n", v->mfirst);
     else printf("  first instability: flutter of %s near M %.4g\n", v->name[v->first], v->mfirst);
     printf("  (flutter interpolated between the points; 'aeroel flutter' refines it)\n");

@@ -246,6 +246,14 @@ if [ -f "$f" ]; then
     "$AEROEL" flutter "$_w" --method pk --from 0.1 --to 0.15 >"$T/o" 2>"$T/e"
     check "p-k: divergence below --from said (M 0.0977)" \
         grep -q "^note = p-k finds flutter only: static divergence comes first, at M = 0.0977.*below --from" "$T/o"
+    # the V-g from above M_D: divergent from the first point, not 'none'
+    # (the divergence root followed from M_D up to 0.2 took the lag root
+    # sharing its shape, -0.62 1/s, and the summary said no instability)
+    "$AEROEL" vg "$_w" --from 0.2 --to 0.3 --steps 3 --modes 1 >"$T/o" 2>"$T/e"
+    check "vg from above M_D: divergence below the first point" \
+        grep -q "^  first instability: divergence, at M 0.0977[0-9]* below the first point" "$T/o"
+    check "vg from above M_D: the root positive from the first point" \
+        grep -q "^  divergence root: positive from the first point, M 0.2 (zero at M 0.0977[0-9]*)" "$T/o"
     run "$T/o" "$T/e" flutter "$f" --method bogus; rc=$?
     check "--method bogus is a usage error" [ $rc -eq 2 ]
     run "$T/o" "$T/e" modes "$f" --method pk; rc=$?

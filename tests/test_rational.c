@@ -725,6 +725,41 @@ static void test_mf_convergence(void)
     CHECK(hi - lo <= 1e-5, "M_f spread %.3g <= 1e-5 over n = 12 ... 32", hi - lo);
 }
 
+/* 8. the divergence root of aeroel_vg_static keeps its sign across M_D:
+ * negative at every point below it, positive at every point up to 0.15
+ * above it (aeroel_divergence's M_D; at M_D + 1e-4 the root nearest zero
+ * is positive on these wings). Two real roots share the static mode there,
+ * the one crossing zero and one born from a lag root, with state vectors
+ * alike (MAC 0.96 and 0.97): followed by correlation alone, the Table 5
+ * wing's root took the other one (-0.39 at M 0.125 instead of +0.46), and
+ * the V-g with 35 points (M 0.05 ... 0.9) found no divergence; TN-2121
+ * wing 1's went negative again from M 0.40 on the default points. */
+static void test_vg_static_sign(void)
+{
+    static const char *const names[] = {"table5", "tn2121_01"};
+    static const double from[] = {0.05, 0.30}, step[] = {0.025, 0.05};
+    static const int npt[] = {11, 4};
+    int iw, n = 0;
+    TEST_GROUP("V-g: the divergence root keeps its sign across M_D, 2 example wings");
+    for (iw = 0; iw < 2; iw++) {
+        rwing w;
+        double mach[16], sg[16], om[16], md, ud;
+        int i;
+        if (rwing_open(&w, names[iw], -1) != AEROEL_OK) { CHECK(0, "%s: open", names[iw]); continue; }
+        CHECK_STATUS(aeroel_divergence(&w.ae, FLOW(w.m.density, w.m.speed_of_sound), &md, &ud), AEROEL_OK);
+        for (i = 0; i < npt[iw]; i++) mach[i] = from[iw] + step[iw] * i;
+        CHECK_STATUS(aeroel_vg_static(&w.ae, FLOW(w.m.density, w.m.speed_of_sound), npt[iw], mach, sg, om, NULL),
+                     AEROEL_OK);
+        for (i = 0; i < npt[iw]; i++) {
+            int ok = mach[i] < md ? sg[i] < 0.0 : mach[i] > md + 0.15 || sg[i] > 0.0;
+            CHECK(ok, "%s: the divergence root at M %.3f: %+.4g 1/s (M_D %.5f)", names[iw], mach[i], sg[i], md);
+        }
+        n++;
+        rwing_close(&w);
+    }
+    printf("   %d wings\n", n);
+}
+
 void test_rational(void)
 {
     test_T_values();
@@ -734,6 +769,7 @@ void test_rational(void)
     test_mf_convergence();
     test_vg_vs_search(0);
     test_pk_vs_state(0);
+    test_vg_static_sign();
 }
 
 /* the two studies on every example wing (make sweep-check) */
