@@ -635,6 +635,7 @@ static void test_vg_vs_search(int all)
             CHECK(kind == r.type, "%s: the V-g's instability is a %s, the search's a %s", name,
                   aeroel_instability_name(kind), aeroel_instability_name(r.type));
         }
+        rwing_close(&w);
     }
     printf("   %d wings\n", n);
 }
