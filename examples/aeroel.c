@@ -545,9 +545,11 @@ static int cmd_flutter(const opts *o, const cli_wing *w, cli_model *m)
     printf("density = %.6g\nspeed_of_sound = %.6g\naero = %s\n", m->density, m->speed_of_sound,
            cli_aero_name(m->wing.model));
     printf("method = %s\n", o->pk ? "pk" : "state-space");
-    if (o->pk && mdiv >= sr.mach_from && mdiv <= sr.mach_to && (r.type == AEROEL_STABLE || mdiv < r.mach))
-        printf("note = p-k finds flutter only: static divergence comes first, at M = %.6g "
-               "('aeroel divergence')\n", mdiv);
+    /* also below M0: the wing is then divergent over the whole range, and
+       'type = none' alone would read as stable */
+    if (o->pk && mdiv <= sr.mach_to && (r.type == AEROEL_STABLE || mdiv < r.mach))
+        printf("note = p-k finds flutter only: static divergence comes first, at M = %.6g%s "
+               "('aeroel divergence')\n", mdiv, mdiv < sr.mach_from ? ", below --from" : "");
     if (r.type == AEROEL_STABLE) {
         printf("note = no %s for %g <= M <= %g\n", o->pk ? "flutter" : "instability", sr.mach_from, sr.mach_to);
         return 0;
@@ -748,6 +750,9 @@ typedef struct vg_findings {
     double floor_;              /* sigma at or below this is the eigensolver's
                                    round-off, not growth (1/s) */
     double mdiv;                /* aeroel_divergence's Mach number (input) */
+    int dat;                    /* the divergence root's sample after its
+                                   crossing, -1 none (0: divergent at the
+                                   first point) */
 } vg_findings;
 
 static void vg_find(const cli_model *m, int n, int nk, const double *mach, const double *sig,
@@ -774,7 +779,8 @@ static void vg_find(const cli_model *m, int n, int nk, const double *mach, const
         }
         if (i >= 0 && mc < v->mfirst) { v->mfirst = mc; v->first = k; }
     }
-    v->md = first_crossing(n, mach, ds, 1, v->floor_, &v->md) >= 0 ? v->md : INFINITY;
+    v->dat = first_crossing(n, mach, ds, 1, v->floor_, &v->md);
+    if (v->dat < 0) v->md = INFINITY;
     /* the root is zero at the divergence Mach number itself (it is followed
        from there): that, not the interpolation between the points */
     if (v->md < INFINITY && v->mdiv >= mach[0] && v->mdiv <= mach[n - 1]) v->md = v->mdiv;
@@ -813,7 +819,9 @@ static void vg_summary(const opts *o, const cli_wing *w, const cli_model *m, int
                    v->name[k], k + 1, v->wn[k], v->mc[k], v->mc[k] * m->speed_of_sound, v->wc[k]);
         }
     }
-    if (v->md < INFINITY)
+    if (v->dat == 0)   /* already positive: divergent from the first point */
+        printf("  divergence root: positive from the first point, M %g (zero at M %.4g)\n", mach[0], v->mdiv);
+    else if (v->md < INFINITY)
         printf("  divergence root: crosses zero at M %.4g (%.4g m/s)\n", v->md, v->md * m->speed_of_sound);
     else
         printf("  divergence root: no crossing in this range\n");
@@ -821,6 +829,8 @@ static void vg_summary(const opts *o, const cli_wing *w, const cli_model *m, int
         printf("  structure only (aero = none): no aerodynamic forces; the branches are the\n"
                "  natural modes, undamped (sigma at the eigensolver's round-off)\n");
     if (v->first == -1) printf("  first instability: none in this range\n");
+    else if (v->first == -2 && v->dat == 0)
+        printf("  first instability: divergence, at M %.4g below the first point\n", v->mdiv);
     else if (v->first == -2) printf("  first instability: divergence near M %.4g\n", v->mfirst);
     else printf("  first instability: flutter of %s near M %.4g\n", v->name[v->first], v->mfirst);
     printf("  (flutter interpolated between the points; 'aeroel flutter' refines it)\n");
@@ -910,6 +920,7 @@ static int cmd_vg(const opts *o, const cli_wing *w, cli_model *m)
     if (n < 1) return usage("--steps must be at least 1%s", "");
     if (n == 1 && m1 != m0) return usage("--steps 1 needs --from equal to --to%s", "");
     if (n > 1 && m1 == m0) return usage("--from equal to --to needs --steps 1%s", "");
+    if (n < 1) return usage("--steps must be at least 1%s", "");   /* opt_int's; for the analyser */
     if (nk > m->st.ndof) nk = m->st.ndof;
     if (cli_aero_init(w, m, &ae)) return 1;
     mach = (double *)malloc(sizeof(double) * ((size_t)n * (5 + 3 * (size_t)nk)));
