@@ -920,7 +920,6 @@ static int cmd_vg(const opts *o, const cli_wing *w, cli_model *m)
     if (n < 1) return usage("--steps must be at least 1%s", "");
     if (n == 1 && m1 != m0) return usage("--steps 1 needs --from equal to --to%s", "");
     if (n > 1 && m1 == m0) return usage("--from equal to --to needs --steps 1%s", "");
-    if (n < 1) return usage("--steps must be at least 1%s", "");   /* opt_int's; for the analyser */
     if (nk > m->st.ndof) nk = m->st.ndof;
     if (cli_aero_init(w, m, &ae)) return 1;
     mach = (double *)malloc(sizeof(double) * ((size_t)n * (5 + 3 * (size_t)nk)));
