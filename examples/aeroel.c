@@ -832,6 +832,9 @@ static void vg_summary(const opts *o, const cli_wing *w, const cli_model *m, int
     else if (v->first == -2 && v->dat == 0)
         printf("  first instability: divergence, at M %.4g below the first point\n", v->mdiv);
     else if (v->first == -2) printf("  first instability: divergence near M %.4g\n", v->mfirst);
+    else if (v->at[v->first] == 0)   /* its boundary lies at or below the first point */
+        printf("  first instability: flutter of %s, unstable already at the first point M %.4g\n"
+               "  (the boundary is lower: 'aeroel flutter' with --from below it)\n", v->name[v->first], mach[0]);
     else printf("  first instability: flutter of %s near M %.4g\n", v->name[v->first], v->mfirst);
     printf("  (flutter interpolated between the points; 'aeroel flutter' refines it)\n");
     if (o->csv) printf("  csv: %s\n", cli_show(o->csv));

@@ -223,6 +223,13 @@ if [ -f "$f" ]; then
     check "vg summary: the first instability" grep -q "^  first instability: flutter of T1 near M 0.40" "$T/o"
     check "vg summary: B1 stays stable" grep -q "^  B1  (mode 1, 48.15 rad/s): stable" "$T/o"
     check "vg summary: fits 80 columns" awk 'length($0) > 80 { exit 1 }' "$T/o"
+    # a branch already unstable at the first point: its boundary is below
+    # it (TN-2121 wing 13 flutters at M 0.278), not "near" it
+    if [ -f "$WINGS/tn2121_13.ini" ]; then
+        run "$T/o13" "$T/e13" vg "$WINGS/tn2121_13.ini" --from 0.3 --to 0.6 --steps 31
+        check "vg summary: flutter unstable already at the first point, said so" \
+            grep -q "^  first instability: flutter of B1, unstable already at the first point M 0.3" "$T/o13"
+    fi
     check "vg -o FILE: the CSV (18 points x 6 branches, and the divergence root)" vg_format "$T/vg.csv" 108
     check "vg summary names the CSV file" grep -q "^  csv: $T/vg.csv" "$T/o"
     # the divergence root drawn as D (2 sigma b/U_n), zero where it diverges
