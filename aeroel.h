@@ -5403,7 +5403,7 @@ static void aeroel__dotv(int m, const double *x, const double *y, double *acc)
 }
 
 /* The partial sums of (x0 . y, x1 . y) into acc[0..3] (x0 . y = acc[0] +
- * acc[1], x1 . y = acc[2] + acc[3], the same sums as aeroel__dot2). Ending
+ * acc[1], x1 . y = acc[2] + acc[3]; aeroel__dot2 adds them). Ending
  * in a group of stores to memory the caller owns (not in a local sum) is
  * what makes gcc -O2 pair the lanes into SIMD operations; acc must not be
  * a local array (it would be promoted to scalars). */
@@ -5422,22 +5422,15 @@ static void aeroel__dot2v(int m, const double *x0, const double *x1, const doubl
     if (m % 2) { acc[0] += x0[m - 1] * y[m - 1]; acc[2] += x1[m - 1] * y[m - 1]; }
 }
 
-/* (x0 . y, x1 . y) */
+/* (x0 . y, x1 . y), from aeroel__dot2v's partial sums (the same sums in
+ * the same order) */
 static void aeroel__dot2(int m, const double *x0, const double *x1,
                          const double *y, double *d0, double *d1)
 {
-    double s0 = 0.0, s1 = 0.0, r0 = 0.0, r1 = 0.0;
-    int i;
-    for (i = 0; i + 1 < m; i += 2) {
-        double y0 = y[i], y1 = y[i + 1];
-        s0 += x0[i] * y0;
-        s1 += x0[i + 1] * y1;
-        r0 += x1[i] * y0;
-        r1 += x1[i + 1] * y1;
-    }
-    if (i < m) { s0 += x0[i] * y[i]; r0 += x1[i] * y[i]; }
-    *d0 = s0 + s1;
-    *d1 = r0 + r1;
+    double acc[4];
+    aeroel__dot2v(m, x0, x1, y, acc);
+    *d0 = acc[0] + acc[1];
+    *d1 = acc[2] + acc[3];
 }
 
 /* C += alpha A B (m x n, row-major, leading dimension ldc) with A(i, p) =
