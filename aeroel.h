@@ -946,11 +946,12 @@ typedef struct aeroel_instability {
     double share[3];            /* strain-energy shares (bending, torsion, shear) */
     int coalescence;            /* 1: the unstable branch and its nearest
                                    neighbour in frequency have come together by
-                                   more than half of their separation at
-                                   mach_from (flutter only; the six lowest
-                                   modes followed by eigenvector correlation) */
-    double gap_start, gap_onset;/* that separation (rad/s) at mach_from and at
-                                   the onset */
+                                   more than half of their separation near
+                                   zero airspeed (flutter only; the six lowest
+                                   modes followed by eigenvector correlation
+                                   from M = 0.01, or mach_from if lower) */
+    double gap_start, gap_onset;/* that separation (rad/s) at M = 0.01 (or
+                                   mach_from if lower) and at the onset */
     char code[4];               /* flutter: "BD"/"TD" (bending- or torsion-
                                    dominant by strain energy, with coalescence),
                                    "PB"/"PT" (without); divergence: "DT" driven
@@ -7802,16 +7803,57 @@ static int aeroel__argmax_re(int n, const double *wr, const double *wi)
  * halved where it does not continue every branch plainly); the unstable branch
  * is the one that ends nearest the unstable eigenvalue, its neighbour the
  * branch nearest to it in frequency at the onset. Coalescence: the two
- * have come together by more than half of their separation at m0. */
+ * have come together by more than half of their separation at m0. The
+ * searches take m0 = AEROEL__COAL_FROM(mach_from), the start of the
+ * tracking near zero airspeed, so that the label is the wing's, not the
+ * search range's (measured at mach_from, TN-2121 wing 6 read TD from 0.05
+ * and PT from 0.3, at the same boundary). */
+#define AEROEL__VG_START 0.01     /* the tracking's first point (about wind-off) */
+#define AEROEL__VG_LEAD 0.025     /* its largest step up to the first requested point */
+#define AEROEL__COAL_FROM(mf) ((mf) < AEROEL__VG_START ? (mf) : AEROEL__VG_START)
 #define AEROEL__COAL_PATH 11
 static int aeroel__vg_track(aeroel_aeroelastic *ae, double density, double speed_of_sound, int nmach,
                             const double *mach, int nmodes, double *sigma, double *omega, double maxstep,
                             int adapt);
+/* The judgement of both trackings: st_om the branches' frequencies at the
+ * start, en_sg, en_om at the onset. The unstable branch is the one that ends
+ * nearest gk + i wk; its neighbours are the nearest branch above and the
+ * nearest below it in frequency at the onset. Of those no more than
+ * AEROEL__COAL_NEAR times farther than the nearer one, the one whose gap
+ * has closed most (onset / start) is reported. (The nearest alone flipped
+ * the label with the number of functions where the two were equally near
+ * at the onset: 8.91 and 8.94 rad/s on the Table 5 wing at theta -20,
+ * a -0.30, one come from 27 rad/s away, the other from 8.6.) */
+#define AEROEL__COAL_NEAR 1.5
+static void aeroel__coal_judge(int nm, const double *st_om, const double *en_sg, const double *en_om, double gk,
+                               double wk, aeroel_instability *res)
+{
+    double best = INFINITY, q = INFINITY, g1[2] = {INFINITY, INFINITY};
+    int k, side, ic = -1, nb[2] = {-1, -1};
+    for (k = 0; k < nm; k++) {               /* the unstable branch */
+        double d = hypot(en_sg[k] - gk, en_om[k] - wk);
+        if (d < best) { best = d; ic = k; }
+    }
+    for (side = 0; ic >= 0 && side < 2; side++)
+        for (k = 0; k < nm; k++) {           /* the nearest below (0), above (1) */
+            double d = (side ? 1.0 : -1.0) * (en_om[k] - en_om[ic]);
+            if (k == ic || !(en_om[k] > 0.0) || !(d >= 0.0) || !(d < g1[side])) continue;
+            g1[side] = d; nb[side] = k;
+        }
+    for (side = 0; side < 2; side++) {
+        double g0;
+        if (nb[side] < 0 || !(g1[side] <= AEROEL__COAL_NEAR * g1[1 - side] || nb[1 - side] < 0)) continue;
+        g0 = fabs(st_om[nb[side]] - st_om[ic]);
+        if (g0 > 0.0 && g1[side] / g0 < q) { q = g1[side] / g0; res->gap_onset = g1[side]; res->gap_start = g0; }
+    }
+    res->coalescence = res->gap_onset < 0.5 * res->gap_start;
+}
+
 static int aeroel__coalescence(aeroel_aeroelastic *ae, double density, double sos, double m0,
                                double m1, double gk, double wk, aeroel_instability *res)
 {
-    double mach[AEROEL__COAL_PATH], *sg, *om, best = INFINITY, dbest = INFINITY;
-    int nm = ae->ndof < 6 ? ae->ndof : 6, i, ic = -1, s_, last = AEROEL__COAL_PATH - 1;
+    double mach[AEROEL__COAL_PATH], *sg, *om;
+    int nm = ae->ndof < 6 ? ae->ndof : 6, i, s_, last = AEROEL__COAL_PATH - 1;
     res->coalescence = 0;
     res->gap_start = res->gap_onset = INFINITY;
     if (!(m1 > m0)) return AEROEL_OK;
@@ -7821,20 +7863,7 @@ static int aeroel__coalescence(aeroel_aeroelastic *ae, double density, double so
     om = sg + (size_t)AEROEL__COAL_PATH * (size_t)nm;
     s_ = aeroel__vg_track(ae, density, sos, AEROEL__COAL_PATH, mach, nm, sg, om, 1.0, 1);
     res->nclassify = AEROEL__COAL_PATH;
-    if (s_ == AEROEL_OK) {
-        for (i = 0; i < nm; i++) {               /* the unstable branch */
-            double d = hypot(sg[last * nm + i] - gk, om[last * nm + i] - wk);
-            if (d < best) { best = d; ic = i; }
-        }
-        for (i = 0; ic >= 0 && i < nm; i++) {    /* its neighbour */
-            double d = fabs(om[last * nm + i] - om[last * nm + ic]);
-            if (i == ic || !(om[last * nm + i] > 0.0) || !(d < dbest)) continue;
-            dbest = d;
-            res->gap_onset = d;
-            res->gap_start = fabs(om[i] - om[ic]);
-        }
-        res->coalescence = res->gap_onset < 0.5 * res->gap_start;
-    }
+    if (s_ == AEROEL_OK) aeroel__coal_judge(nm, om, sg + last * nm, om + last * nm, gk, wk, res);
     aeroel__free(&ae->alloc, sg);
     return s_;
 }
@@ -8019,7 +8048,7 @@ static int aeroel__stability(aeroel_aeroelastic *ae, double density, double spee
     } else {
         res->type = AEROEL_FLUTTER;
         if (!sr.skip_coalescence &&
-            (s_ = aeroel__coalescence(ae, density, speed_of_sound, sr.mach_from, mu, wr[k], wi[k],
+            (s_ = aeroel__coalescence(ae, density, speed_of_sound, AEROEL__COAL_FROM(sr.mach_from), mu, wr[k], wi[k],
                                       res)) != AEROEL_OK)
             goto done;
         if (res->share[1] >= res->share[0] + res->share[2])
@@ -8149,8 +8178,6 @@ static void aeroel__column(int n, const double *V, int ldv, const double *wi, in
  * and lag states) correlates best with its previous one. A branch cannot
  * jump to an eigenvalue more than four times farther from the origin than
  * it has been. Greedy assignment by decreasing MAC. */
-#define AEROEL__VG_START 0.01
-#define AEROEL__VG_LEAD 0.025
 typedef struct aeroel__vgw {
     aeroel_modes md;
     double *A, *V, *wr, *wi, *tr, *ti, *mac, *br, *bi, *zero, *pvr, *pvi;
@@ -8643,8 +8670,8 @@ static int aeroel__coal_rational(aeroel_aeroelastic *ae, aeroel_rational *rt, ae
                                  double m1, double gk, double wk, aeroel_instability *res)
 {
     aeroel__ctrack c;
-    double *mem, st_om[6], en_sg[6], en_om[6], best = INFINITY, dbest = INFINITY, mcur;
-    int nd = ae->ndof, nm = nd < 6 ? nd : 6, k, u, s_ = AEROEL_OK, ic = -1, i;
+    double *mem, st_om[6], en_sg[6], en_om[6], mcur;
+    int nd = ae->ndof, nm = nd < 6 ? nd : 6, k, u, s_ = AEROEL_OK, i;
     res->coalescence = 0;
     res->gap_start = res->gap_onset = INFINITY;
     if (!(m1 > m0)) return AEROEL_OK;
@@ -8695,18 +8722,7 @@ static int aeroel__coal_rational(aeroel_aeroelastic *ae, aeroel_rational *rt, ae
         mcur = mu;
     }
     if (s_ != AEROEL_OK) goto done;
-    for (k = 0; k < nm; k++) {               /* the unstable branch */
-        double d = hypot(en_sg[k] - gk, en_om[k] - wk);
-        if (d < best) { best = d; ic = k; }
-    }
-    for (k = 0; ic >= 0 && k < nm; k++) {    /* its neighbour */
-        double d = fabs(en_om[k] - en_om[ic]);
-        if (k == ic || !(en_om[k] > 0.0) || !(d < dbest)) continue;
-        dbest = d;
-        res->gap_onset = d;
-        res->gap_start = fabs(st_om[k] - st_om[ic]);
-    }
-    res->coalescence = res->gap_onset < 0.5 * res->gap_start;
+    aeroel__coal_judge(nm, st_om, en_sg, en_om, gk, wk, res);
 done:
     res->nrational += c.nfac;
     aeroel__free(&ae->alloc, mem);
@@ -8804,10 +8820,10 @@ static int aeroel__rat_result(aeroel_aeroelastic *ae, aeroel_rational *rt, aeroe
     }
     res->type = AEROEL_FLUTTER;
     if (!sr->skip_coalescence) {
-        s_ = aeroel__coal_rational(ae, rt, f, sr->mach_from, mu, lu[0], fabs(lu[1]), res);
+        s_ = aeroel__coal_rational(ae, rt, f, AEROEL__COAL_FROM(sr->mach_from), mu, lu[0], fabs(lu[1]), res);
         if (s_ == AEROEL_OK) res->path |= 2;
         else if (s_ == 1)
-            s_ = aeroel__coalescence(ae, f.density, f.speed_of_sound, sr->mach_from, mu, lu[0], fabs(lu[1]), res);
+            s_ = aeroel__coalescence(ae, f.density, f.speed_of_sound, AEROEL__COAL_FROM(sr->mach_from), mu, lu[0], fabs(lu[1]), res);
         if (s_ != AEROEL_OK) return s_;
     }
     if (res->share[1] >= res->share[0] + res->share[2])

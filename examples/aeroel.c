@@ -144,7 +144,11 @@ static void help_command(const char *cmd)
                "  without, DB/DT bending/torsion divergence, - none), then density,\n"
                "  speed_of_sound and aero; reduced_frequency = omega b / U_n, dynamic_pressure\n"
                "  (Pa), energy_bending/torsion/shear (strain-energy shares of the mode) and\n"
-               "  meaning (the mode code in words). With no instability in range: type = none\n"
+               "  meaning (the mode code in words); for flutter gap_start and gap_onset\n"
+               "  (rad/s), the frequency gap to the neighbour branch that decides the\n"
+               "  coalescence letter, near zero airspeed and at the onset (coalescence:\n"
+               "  onset below half of start), with a note where the letter is borderline.\n"
+               "  With no instability in range: type = none\n"
                "  and mach = speed = inf. With aero = none the structure alone cannot flutter:\n"
                "  type = none and a note line.\n"
                "  branch = K of N: the natural mode that dominates the unstable eigenvector;\n"
@@ -561,6 +565,18 @@ static int cmd_flutter(const opts *o, const cli_wing *w, cli_model *m)
         printf("energy_bending = %.4f\nenergy_torsion = %.4f\nenergy_shear = %.4f\n", r.share[0],
                r.share[1], r.share[2]);
         printf("meaning = %s\n", mode_meaning(r.code, o->pk));
+        if (r.type == AEROEL_FLUTTER && isfinite(r.gap_start) && r.gap_start > 0.0) {
+            /* the evidence of the label, and a word where it sits on a threshold */
+            double q = r.gap_onset / r.gap_start;
+            printf("gap_start = %.6g\ngap_onset = %.6g\n", r.gap_start, r.gap_onset);
+            if (q > 0.4 && q < 0.625)
+                printf("note = the coalescence letter is borderline: the gap to the neighbour branch\n"
+                       "note = closed to %.2f of its value near zero airspeed (coalescence: below\n"
+                       "note = 0.5), so it may change with [model] modes or the flow\n", q);
+        }
+        if (r.type == AEROEL_FLUTTER && fabs(r.share[0] + r.share[2] - r.share[1]) < 0.05)
+            printf("note = bending and torsion carry about equal strain energy (%.2f, %.2f):\n"
+                   "note = the B/T letter is borderline\n", r.share[0] + r.share[2], r.share[1]);
     }
     printf("branch = %d of %d\nresolved = %s\n", r.branch, m->st.ndof, r.resolved ? "yes" : "no");
     if (r.at_start)

@@ -230,6 +230,19 @@ if [ -f "$f" ]; then
         check "vg summary: flutter unstable already at the first point, said so" \
             grep -q "^  first instability: flutter of B1, unstable already at the first point M 0.3" "$T/o13"
     fi
+    # the coalescence letter is the wing's, not the search range's (it was
+    # taken at --from: TD from 0.05, PT from 0.3), and said borderline where
+    # the gap ratio lies near the threshold 0.5
+    if [ -f "$WINGS/tn2121_06.ini" ] && [ -f "$WINGS/table5_m30_a030.ini" ]; then
+        run "$T/oc1" "$T/ec1" flutter "$WINGS/tn2121_06.ini" --from 0.3
+        check "flutter --from 0.3: the same coalescence letter (TD) and the gaps printed" \
+            sh -c "grep -q '^mode = TD' '$T/oc1' && grep -q '^gap_start = 468.4' '$T/oc1' && grep -q '^gap_onset = 68.9' '$T/oc1'"
+        run "$T/oc2" "$T/ec2" flutter "$WINGS/table5_m30_a030.ini"
+        check "flutter: a borderline coalescence letter said so (gap ratio 0.54)" \
+            grep -q "^note = closed to 0.54 of its value near zero airspeed" "$T/oc2"
+        check "flutter: no borderline note where the ratio is clear (tn2121_06, 0.15)" \
+            sh -c "! grep -q 'coalescence letter is borderline' '$T/oc1'"
+    fi
     check "vg -o FILE: the CSV (18 points x 6 branches, and the divergence root)" vg_format "$T/vg.csv" 108
     check "vg summary names the CSV file" grep -q "^  csv: $T/vg.csv" "$T/o"
     # the divergence root drawn as D (2 sigma b/U_n), zero where it diverges

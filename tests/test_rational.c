@@ -761,6 +761,56 @@ static void test_vg_static_sign(void)
     printf("   %d wings\n", n);
 }
 
+/* 9. the coalescence label is the wing's: the same with the search started
+ * at M 0.05 or 0.3, on either path, and the same for n = 8, 12, 16. It was
+ * measured against the gap at mach_from (TN-2121 wing 6 read TD from 0.05
+ * and PT from 0.3, at the same boundary), and against the nearest branch
+ * at the onset alone: on the Table 5 wing at theta -20, a -0.30 the
+ * unstable B1 (1.7 -> 21 rad/s) ends between B2, which it has passed, and
+ * B3, whose gap has closed from 27 to 8.9 rad/s, 8.91 and 8.94 rad/s away,
+ * and the label read BD at n = 8 and PB at n = 12 and 16. Expected from the
+ * V-g (aeroel vg): TD for wing 6, BD (B1 rising to B3) for the other. */
+static void test_coalescence_label(void)
+{
+    static const char *const names[] = {"tn2121_06", "table5_m20_a030"};
+    static const char *const want[] = {"TD", "BD"};
+    static const int nfun[] = {8, 12, 16};
+    int iw, n = 0;
+    TEST_GROUP("boundary search: the coalescence label against mach_from, the path and n");
+    for (iw = 0; iw < 2; iw++) {
+        int in, ip, k;
+        for (in = 0; in < 3; in++) {
+            cli_wing cw;
+            cli_model cm;
+            aeroel_aeroelastic ae;
+            char path[128];
+            if (iw == 0 && in > 0) break;    /* wing 6: the file's n */
+            snprintf(path, sizeof path, "examples/wings/%s.ini", names[iw]);
+            if (cli_load(&cw, path, -1)) { CHECK(0, "load %s", path); return; }
+            if (iw == 1) { cw.val[K_MODES] = nfun[in]; cw.set[K_MODES] = 1; }
+            if (cli_build(&cw, -1, &cm)) { CHECK(0, "build"); return; }
+            CHECK_STATUS(aeroel_aeroelastic_init(&ae, &cm.st, &cm.wing), AEROEL_OK);
+            for (ip = 0; ip < 2; ip++)
+                for (k = 0; k < 2; k++) {
+                    aeroel_search o;
+                    aeroel_instability r;
+                    memset(&o, 0, sizeof o);
+                    o.method = ip ? AEROEL_SEARCH_EIG : AEROEL_SEARCH_RATIONAL;
+                    o.mach_from = k ? 0.3 : 0.05;
+                    if (iw == 1 && (ip || k)) continue;   /* the n study on the default only */
+                    CHECK_STATUS(aeroel_stability(&ae, FLOW(cm.density, cm.speed_of_sound), &o, &r), AEROEL_OK);
+                    CHECK(r.type == AEROEL_FLUTTER && !strcmp(r.code, want[iw]),
+                          "%s, n %d, %s path, from %.2f: %s (gap %.3g -> %.3g rad/s), expected %s", names[iw],
+                          cm.nfun, ip ? "full" : "T", o.mach_from, r.code, r.gap_start, r.gap_onset, want[iw]);
+                    n++;
+                }
+            aeroel_aeroelastic_free(&ae);
+            cli_model_free(&cm);
+        }
+    }
+    printf("   %d searches\n", n);
+}
+
 void test_rational(void)
 {
     test_T_values();
@@ -771,6 +821,7 @@ void test_rational(void)
     test_vg_vs_search(0);
     test_pk_vs_state(0);
     test_vg_static_sign();
+    test_coalescence_label();
 }
 
 /* the two studies on every example wing (make sweep-check) */
