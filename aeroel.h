@@ -1033,7 +1033,9 @@ AEROEL_DEF int aeroel_vg(aeroel_aeroelastic *ae, const aeroel_flow *flow,
  * zero, at the divergence Mach number of aeroel_divergence (*mach_div, may
  * be NULL), and followed from there down and up the requested Mach numbers
  * by eigenvector correlation and, among the roots that correlate, nearness
- * to the linear prediction (steps of at most 0.02). Below divergence it is
+ * to the linear prediction (steps of at most 0.02, halved down to 1/64 where
+ * the root found lies farther from the prediction than the predicted move,
+ * as where a fast-growing root's lag states turn). Below divergence it is
  * usually a real root that starts as an aerodynamic lag root, which is why
  * the tracking of the natural modes does not meet it. sigma, omega (nmach
  * each): its eigenvalue; all NaN when the wing does not diverge within the
@@ -8394,6 +8396,7 @@ AEROEL_DEF int aeroel_vg(aeroel_aeroelastic *ae, const aeroel_flow *flow,
     return ae ? aeroel__err_finish(&ae->error, s_, "aeroel_vg") : s_;
 }
 
+#define AEROEL__VGS_HALVINGS 6
 static int aeroel__vg_static(aeroel_aeroelastic *ae, double density, double speed_of_sound,
                              int nmach, const double *mach, double *sigma, double *omega,
                              double *mach_div)
@@ -8440,7 +8443,15 @@ static int aeroel__vg_static(aeroel_aeroelastic *ae, double density, double spee
        0.1065, at 0.125: the wrong one, -0.39, won, and the V-g with 35
        points found no divergence). So among the roots that correlate
        (MAC >= 0.5) the one nearest the linear prediction continues it; the
-       first prediction from the root nearest zero 1e-4 in M outwards. */
+       first prediction from the root nearest zero 1e-4 in M outwards. A
+       step whose root lies farther from the prediction than the predicted
+       move (at least 5 % of the root's size) is halved, up to
+       AEROEL__VGS_HALVINGS times: the state vector of a fast-growing root
+       turns quickly, as its lag states ~ 1 / (lambda - d_g) leave the slow
+       poles behind (TN-2121 wing 3 swept forward at rho 2.0: MAC 0.33
+       between M_D = 0.1436 and M_D + 0.02, where the root has gone from 0
+       to +11 1/s; in one step of 0.0167 the other root, at -7.9 with MAC
+       0.97, took its place, and D read -9.5 at M 0.2 where A has +28). */
     for (side = -1; side <= 1; side += 2) {
         double mcur = md, lp = l0, lpi = 0.0, mp = md, slr = 0.0, sli = 0.0, le;
         memcpy(tr, x0r, sizeof(double) * (size_t)ns);
@@ -8456,20 +8467,20 @@ static int aeroel__vg_static(aeroel_aeroelastic *ae, double density, double spee
             sli = bi[c0] / (f.mach - md);
         }
         for (;;) {
-            int inext = -1, nsub, sub;
-            double mnext = side < 0 ? -INFINITY : INFINITY;
+            int inext = -1, halved = 0;
+            double mnext = side < 0 ? -INFINITY : INFINITY, h = 0.02;
             for (im = 0; im < nmach; im++) {    /* the nearest requested point beyond mcur */
                 int beyond = side < 0 ? mach[im] < mcur && mach[im] > mnext
                                       : mach[im] >= mcur && mach[im] < mnext && !(sigma[im] == sigma[im]);
                 if (beyond) { mnext = mach[im]; inext = im; }
             }
             if (inext < 0) break;
-            nsub = (int)ceil(fabs(mnext - mcur) / 0.02);
-            if (nsub < 1) nsub = 1;
-            for (sub = 1; sub <= nsub; sub++) {
-                double best = -1.0, dbest = INFINITY, pr, pi_;
-                int c, bc = -1, bn = -1;
-                f.mach = mcur + (mnext - mcur) * sub / nsub;
+            while (mp != mnext) {               /* steps of at most 0.02 to mnext */
+                double best = -1.0, dbest = INFINITY, pr, pi_, rest = fabs(mnext - mp), move, fl;
+                int c, bc = -1, bn = -1, last;
+                h = h < 0.02 / 64.0 ? 0.02 / 64.0 : h;
+                last = rest <= h * 1.0000001;
+                f.mach = last ? mnext : mp + side * (rest < 2.0 * h ? 0.5 * rest : h);
                 pr = lp + slr * (f.mach - mp); pi_ = fabs(lpi + sli * (f.mach - mp));
                 if ((s_ = aeroel_state_matrix(ae, &f, A, ns)) != AEROEL_OK) goto done;
                 if ((s_ = aeroel__eig_al(&ae->alloc, ns, A, ns, wr, wi, V, ns)) != AEROEL_OK) goto done;
@@ -8484,13 +8495,22 @@ static int aeroel__vg_static(aeroel_aeroelastic *ae, double density, double spee
                 }
                 if (bn >= 0) bc = bn;
                 if (bc < 0) { s_ = AEROEL_ERR_NOCONV; goto done; }
+                move = hypot(pr - lp, pi_ - fabs(lpi));
+                fl = 0.05 * hypot(lp, lpi);
+                if (halved < AEROEL__VGS_HALVINGS &&
+                    !(hypot(wr[bc] - pr, wi[bc] - pi_) <= (move > fl ? move : fl))) {
+                    h = 0.5 * fabs(f.mach - mp);   /* not the continuation: a shorter step */
+                    halved++;
+                    continue;
+                }
                 aeroel__column(ns, V, ns, wi, bc, tr, ti);
                 slr = (wr[bc] - lp) / (f.mach - mp); sli = (wi[bc] - lpi) / (f.mach - mp);
                 lp = wr[bc]; lpi = wi[bc]; mp = f.mach;
-                if (sub == nsub)
-                    for (im = 0; im < nmach; im++)
-                        if (mach[im] == mnext) { sigma[im] = wr[bc]; omega[im] = wi[bc]; }
+                h = 2.0 * h > 0.02 ? 0.02 : 2.0 * h;
+                halved = 0;
             }
+            for (im = 0; im < nmach; im++)
+                if (mach[im] == mnext) { sigma[im] = lp; omega[im] = lpi; }
             mcur = mnext;
         }
     }

@@ -737,19 +737,35 @@ static void test_mf_convergence(void)
  * wing 1's went negative again from M 0.40 on the default points. */
 static void test_vg_static_sign(void)
 {
-    static const char *const names[] = {"table5", "tn2121_01"};
-    static const double from[] = {0.05, 0.30}, step[] = {0.025, 0.05};
-    static const int npt[] = {11, 4};
+    /* the third: TN-2121 wing 3 swept forward (-15 deg) at rho 2.0, whose
+       root grows from 0 to +28 1/s over M_D = 0.1436 ... 0.2 while its state
+       vector turns (MAC 0.33 over 0.02); in steps of 0.0167 without halving
+       the root at -7.9 (MAC 0.97) took its place: -9.46 at M 0.2 */
+    static const char *const names[] = {"table5", "tn2121_01", "tn2121_03"};
+    static const double from[] = {0.05, 0.30, 0.05}, step[] = {0.025, 0.05, 0.05};
+    static const int npt[] = {11, 4, 8};
     int iw, n = 0;
-    TEST_GROUP("V-g: the divergence root keeps its sign across M_D, 2 example wings");
-    for (iw = 0; iw < 2; iw++) {
+    TEST_GROUP("V-g: the divergence root keeps its sign across M_D, 3 example wings");
+    for (iw = 0; iw < 3; iw++) {
         rwing w;
-        double mach[16], sg[16], om[16], md, ud;
+        double mach[16], sg[16], om[16], md, ud, rho;
         int i;
-        if (rwing_open(&w, names[iw], -1) != AEROEL_OK) { CHECK(0, "%s: open", names[iw]); continue; }
-        CHECK_STATUS(aeroel_divergence(&w.ae, FLOW(w.m.density, w.m.speed_of_sound), &md, &ud), AEROEL_OK);
+        if (iw < 2) {
+            if (rwing_open(&w, names[iw], -1) != AEROEL_OK) { CHECK(0, "%s: open", names[iw]); continue; }
+        } else {
+            cli_wing cw;
+            memset(&w, 0, sizeof w);
+            if (cli_load(&cw, "examples/wings/tn2121_03.ini", -1)) { CHECK(0, "load"); continue; }
+            cw.val[K_SWEEP] = -cw.val[K_SWEEP];
+            if (cli_build(&cw, -1, &w.m)) { CHECK(0, "build"); continue; }
+            if (aeroel_aeroelastic_init(&w.ae, &w.m.st, &w.m.wing) != AEROEL_OK) {
+                CHECK(0, "init"); cli_model_free(&w.m); continue;
+            }
+        }
+        rho = iw == 2 ? 2.0 : w.m.density;
+        CHECK_STATUS(aeroel_divergence(&w.ae, FLOW(rho, w.m.speed_of_sound), &md, &ud), AEROEL_OK);
         for (i = 0; i < npt[iw]; i++) mach[i] = from[iw] + step[iw] * i;
-        CHECK_STATUS(aeroel_vg_static(&w.ae, FLOW(w.m.density, w.m.speed_of_sound), npt[iw], mach, sg, om, NULL),
+        CHECK_STATUS(aeroel_vg_static(&w.ae, FLOW(rho, w.m.speed_of_sound), npt[iw], mach, sg, om, NULL),
                      AEROEL_OK);
         for (i = 0; i < npt[iw]; i++) {
             int ok = mach[i] < md ? sg[i] < 0.0 : mach[i] > md + 0.15 || sg[i] > 0.0;
