@@ -5639,22 +5639,46 @@ static void aeroel__balance(int n, double *a, int lda, int *plo, int *phi,
         for (i = lo; i <= hi; i++) {
             double c = 0.0, r = 0.0, ca = 0.0, ra = 0.0, f = 1.0, g, s, t;
             double *row = a + (size_t)i * (size_t)lda;
-            for (k = 0; k <= hi; k++) {
+            /* the largest entries and the 2-norms of the block's column and
+               row in one pass each; squares of entries within 1e-125 ..
+               1e125 can neither overflow nor underflow to a sum that
+               matters, else (rare) the sums are redone scaled by the
+               largest entry. (The scaled sums with a division by entry
+               were 45 % of the balancing, 1.1 ms at n = 234.) */
+            for (k = 0; k < lo; k++) {
                 t = fabs(a[(size_t)k * (size_t)lda + (size_t)i]);
                 if (t > ca) ca = t;
             }
-            for (k = lo; k < n; k++) {
+            for (; k <= hi; k++) {
+                t = a[(size_t)k * (size_t)lda + (size_t)i];
+                c += t * t;
+                t = fabs(t);
+                if (t > ca) ca = t;
+            }
+            for (k = lo; k <= hi; k++) {
+                t = row[k];
+                r += t * t;
+                t = fabs(t);
+                if (t > ra) ra = t;
+            }
+            for (; k < n; k++) {
                 t = fabs(row[k]);
                 if (t > ra) ra = t;
             }
-            /* 2-norms of the block's column and row, scaled by the largest
-               entries so that the squares neither overflow nor underflow */
-            for (k = lo; k <= hi; k++) {
-                if (ca > 0.0) { t = a[(size_t)k * (size_t)lda + (size_t)i] / ca; c += t * t; }
-                if (ra > 0.0) { t = row[k] / ra; r += t * t; }
+            if (ca > 1e125 || (ca > 0.0 && c < 1e-250)) {
+                double ic = 1.0 / ca;
+                for (c = 0.0, k = lo; k <= hi; k++) { t = a[(size_t)k * (size_t)lda + (size_t)i] * ic; c += t * t; }
+                c = ca * sqrt(c);
+            } else {
+                c = sqrt(c);
             }
-            c = ca * sqrt(c);
-            r = ra * sqrt(r);
+            if (ra > 1e125 || (ra > 0.0 && r < 1e-250)) {
+                double ir = 1.0 / ra;
+                for (r = 0.0, k = lo; k <= hi; k++) { t = row[k] * ir; r += t * t; }
+                r = ra * sqrt(r);
+            } else {
+                r = sqrt(r);
+            }
             if (c == 0.0 || r == 0.0) continue;
             s = c + r;
             g = r / radix;
