@@ -4434,7 +4434,7 @@ static int aeroel__state_matrix(aeroel_aeroelastic *ae, const aeroel_flow *flow,
 {
     aeroel__loads ld;
     const aeroel_structure *st;
-    int nd, nl, ns, nls, i, j, c, t, g, k, m, s_;
+    int nd, nl, ns, nls, i, j, c, t, g, k, m, s_, split;
     double *S, *P, *Mt, *Kt, *Ct, *E, *R;
     size_t nn;
     AEROEL__TRY(aeroel__need_ae(ae));
@@ -4472,25 +4472,38 @@ static int aeroel__state_matrix(aeroel_aeroelastic *ae, const aeroel_flow *flow,
             }
         }
     if (ld.tip[0][0] != 0.0) aeroel__tip_damping(st, &ld, Ct);
-    /* E: column (g, i, m) = e[0][g][i] P_v0[:, m] + e[1][g][i] P_phi[:, m] */
-    for (j = 0; j < nd; j++)
-        for (g = 0; g < ld.ninput; g++)
-            for (k = 0; k < ld.nlag; k++)
-                for (m = 0; m < nl; m++)
-                    E[(size_t)j * (size_t)nls + (size_t)(g * ld.nlag + k) * (size_t)nl + (size_t)m] =
-                        ld.e[0][g][k] * P[(size_t)AEROEL__CV * (size_t)nd * (size_t)nl + (size_t)j * (size_t)nl + (size_t)m] +
-                        ld.e[1][g][k] * P[(size_t)AEROEL__CP * (size_t)nd * (size_t)nl + (size_t)j * (size_t)nl + (size_t)m];
-    /* the structural rows: R = M^-1 [-K, -C, E] */
+    /* the structural rows: R = M^-1 [-K, -C, E], where E's column (g, i, m)
+       is e[0][g][i] P_v0[:, m] + e[1][g][i] P_phi[:, m]. Where there is room
+       (nls >= 2 nl), M^-1 is applied to the 2 nl columns of P_v0, P_phi
+       alone (18, against the nls = 162 of E at n = 12), which E's columns
+       then combine; else to E, formed first. */
+    split = nls >= 2 * nl;
     for (i = 0; i < nd; i++) {
         double *ri = R + (size_t)i * (size_t)ns;
+        const double *pv = P + (size_t)AEROEL__CV * (size_t)nd * (size_t)nl + (size_t)i * (size_t)nl;
+        const double *pp = P + (size_t)AEROEL__CP * (size_t)nd * (size_t)nl + (size_t)i * (size_t)nl;
         for (j = 0; j < nd; j++) {
             ri[j] = -Kt[(size_t)i * (size_t)nd + (size_t)j];
             ri[nd + j] = -Ct[(size_t)i * (size_t)nd + (size_t)j];
         }
-        for (j = 0; j < nls; j++) ri[2 * nd + j] = E[(size_t)i * (size_t)nls + (size_t)j];
+        if (split)
+            for (m = 0; m < nl; m++) { ri[2 * nd + m] = pv[m]; ri[2 * nd + nl + m] = pp[m]; }
+        else
+            for (g = 0; g < ld.ninput; g++)
+                for (k = 0; k < ld.nlag; k++)
+                    for (m = 0; m < nl; m++)
+                        ri[2 * nd + (g * ld.nlag + k) * nl + m] = ld.e[0][g][k] * pv[m] + ld.e[1][g][k] * pp[m];
     }
     if (aeroel_cholesky(nd, Mt, nd) != AEROEL_OK) return AEROEL_ERR_SINGULAR;
-    aeroel__chol_solve(nd, Mt, R, ns, ns);
+    aeroel__chol_solve(nd, Mt, R, split ? 2 * nd + 2 * nl : ns, ns);
+    for (i = 0; split && i < nd; i++) {  /* E (scratch) holds M^-1 P_v0, M^-1 P_phi */
+        double *ri = R + (size_t)i * (size_t)ns, *wi = E + (size_t)i * (size_t)(2 * nl);
+        memcpy(wi, ri + 2 * nd, sizeof(double) * 2 * (size_t)nl);
+        for (g = 0; g < ld.ninput; g++)
+            for (k = 0; k < ld.nlag; k++)
+                for (m = 0; m < nl; m++)
+                    ri[2 * nd + (g * ld.nlag + k) * nl + m] = ld.e[0][g][k] * wi[m] + ld.e[1][g][k] * wi[nl + m];
+    }
     for (i = 0; i < ns; i++) memset(A + (size_t)i * (size_t)lda, 0, sizeof(double) * (size_t)ns);
     for (i = 0; i < nd; i++) {
         A[(size_t)i * (size_t)lda + (size_t)nd + (size_t)i] = 1.0;
