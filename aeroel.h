@@ -983,6 +983,12 @@ typedef struct aeroel_instability {
                                    coalescence was tracked on T; 0: the full
                                    eigen-decompositions did both */
     int nrational;              /* LU factorizations of T (section 6b) */
+    int pk_static;              /* aeroel_flutter_pk: the first branch
+                                   (1-based, the natural modes in ascending
+                                   frequency) ended as static (k < 0.05 and
+                                   aperiodic, or its frequency sinking to
+                                   zero: divergence, not flutter); 0 none */
+    double pk_static_mach;      /* where it ended (inf: none) */
 } aeroel_instability;
 
 AEROEL_DEF aeroel_search aeroel_search_default(void);
@@ -9776,14 +9782,14 @@ static int aeroel__pk_root(const aeroel_aeroelastic *ae, const aeroel_flow *f, a
     int nd = ae->ndof, outer, inner, i, j, imax = 0, s_;
     size_t nn = (size_t)nd * (size_t)nd;
     aeroel__cx *Qa = work, *T = work + nn, *u = work + 2 * nn;
-    double wprev = -1.0, xm = 0.0;
+    double w = fabs(p->im), w0 = 0.0, F0 = 0.0, xm = 0.0;
     for (i = 0; i < nd; i++)
         if (fabs(xv[i].re) + fabs(xv[i].im) > xm) { xm = fabs(xv[i].re) + fabs(xv[i].im); imax = i; }
     if (!(xm > 0.0)) return AEROEL_ERR_SINGULAR;
     for (i = 0; i < nd; i++) xv[i] = aeroel__cxdiv(xv[i], xv[imax]);
+    if (w < 1e-6) w = 1e-6;
     for (outer = 0; outer < 40; outer++) {
-        double w = fabs(p->im), tolp;
-        if (w < 1e-6) w = 1e-6;
+        double tolp, g, F, wn;
         if ((s_ = aeroel__pk_aero(ae, f, w, Qa)) != AEROEL_OK) return s_;
         (*nsolve)++;
         for (inner = 0; inner < 30; inner++) {
@@ -9810,7 +9816,9 @@ static int aeroel__pk_root(const aeroel_aeroelastic *ae, const aeroel_flow *f, a
             if (!aeroel__finite(p->re) || !aeroel__finite(p->im)) return AEROEL_ERR_NOCONV;
             if (fabs(dp.re) + fabs(dp.im) <= tolp) break;
         }
-        if (fabs(fabs(p->im) - wprev) <= 1e-10 * (fabs(p->im) + fabs(p->re))) {
+        g = fabs(p->im);
+        F = g - w;
+        if (fabs(F) <= 1e-10 * (g + fabs(p->re)) || (g < 1e-6 && w <= 1e-6)) {
             /* T has p only as p^2: -p is a root too. Below the real axis it is
                the mirror of a root above it (negative frequency, loads of
                positive frequency), growing where that one decays: the root
@@ -9820,7 +9828,19 @@ static int aeroel__pk_root(const aeroel_aeroelastic *ae, const aeroel_flow *f, a
             if (p->im < 0.0) { p->re = -p->re; p->im = -p->im; }
             return AEROEL_OK;
         }
-        wprev = fabs(p->im);
+        /* the frequency: the fixed point of w -> |Im p(w)|, by the secant on
+           F(w) = |Im p(w)| - w once two points are known (plain substitution
+           crawls or oscillates where |dg/dw| is near 1: goland_store's
+           torsion branch at M 0.397, g' = -0.72, did not settle in 40),
+           its step at most 4 |F| and plain substitution if F did not change */
+        wn = g;
+        if (outer > 0 && F != F0 && w != w0) {
+            double d = -F * (w - w0) / (F - F0);
+            if (fabs(d) > 4.0 * fabs(F)) d = d > 0.0 ? 4.0 * fabs(F) : -4.0 * fabs(F);
+            wn = w + d;
+        }
+        w0 = w; F0 = F;
+        w = wn < 1e-6 ? 1e-6 : wn;
     }
     return AEROEL_ERR_NOCONV;
 }
@@ -9830,6 +9850,18 @@ static int aeroel__pk_root(const aeroel_aeroelastic *ae, const aeroel_flow *f, a
  * |x|^2 |y|^2), and no other branch has newly landed on the same root
  * (1e-6) */
 #define AEROEL__PK_HALVINGS 5
+#define AEROEL__PK_KSTATIC 0.05
+
+/* Whether a settled p-k root is static rather than a vibration: k < 1e-3,
+ * or aperiodic (|Re p| > Im p) below k 0.05 (kf = b / U_n). The Table 5
+ * wing's second bending branch, past its own divergence at M 0.55, settled
+ * on 6.35 + 1.77i (k 0.008), which read as flutter */
+static int aeroel__pk_static(aeroel__cx p, double kf)
+{
+    double kp = fabs(p.im) * kf;
+    return !(kp >= 1e-3) || (fabs(p.re) > fabs(p.im) && kp < AEROEL__PK_KSTATIC);
+}
+
 static int aeroel__pk_plain(int nd, const aeroel__cx *ps, const aeroel__cx *xs, const aeroel__cx *pb,
                             const aeroel__cx *xb, int j, double omega0)
 {
@@ -9859,11 +9891,12 @@ static int aeroel__flutter_pk(aeroel_aeroelastic *ae, double density, double spe
     aeroel_flow f;
     aeroel_modes md;
     aeroel__cx *mem, *xb, *xs, *work, pb[NB], ps[NB];
-    double mprev, m, h, omega0[NB], un;
-    int nd, nb, s_, i, j, k, found = -1, dead[NB], deads[NB];
+    double mprev, m, h, omega0[NB], kf;
+    int nd, nb, s_, i, j, k, found = -1, dead[NB], deads[NB], lead[NB];
     if (!res) return aeroel__need_ptr(ae ? &ae->error : NULL, res, "res");
     memset(res, 0, sizeof *res);
     aeroel__set_code(res->code, "-");
+    res->pk_static_mach = INFINITY;
     AEROEL__TRY(aeroel__need_ae(ae));
     if (ae->wing.model == AEROEL_AERO_NONE)
         return aeroel__fail(&ae->error, AEROEL_ERR_VALUE, "ae.wing", "model", 1, ae->wing.model,
@@ -9889,7 +9922,8 @@ static int aeroel__flutter_pk(aeroel_aeroelastic *ae, double density, double spe
     if (!mem) { aeroel_modes_free(&md); return AEROEL_ERR_NOMEM; }
     xb = mem; xs = xb + (size_t)NB * (size_t)nd; work = xs + (size_t)NB * (size_t)nd;
     /* the branches start from the natural modes in vacuo */
-    un = speed_of_sound * cos(ae->wing.sweep_deg * AEROEL__PI / 180.0);   /* U_n per unit M */
+    /* k per unit frequency at M 1: b / U_n */
+    kf = ae->wing.semichord / (speed_of_sound * cos(ae->wing.sweep_deg * AEROEL__PI / 180.0));
     for (j = 0; j < NB; j++) dead[j] = deads[j] = 0;
     for (j = 0; j < nb; j++) {
         omega0[j] = md.omega[j];
@@ -9901,40 +9935,50 @@ static int aeroel__flutter_pk(aeroel_aeroelastic *ae, double density, double spe
        vacuo) up, doubling, so that each branch leaves its natural mode
        gently; in one leap a torsion branch of the Table 5 wing (131.9
        rad/s) landed on the next bending mode's root (153.6 rad/s) and was
-       never followed */
+       never followed. A branch whose root does not settle, or is static,
+       at a fraction of the density stops there (the first point goes on
+       from its last root): the first bending branch of the Table 5 wing
+       from M 0.2, past its divergence (M 0.106), sinks to the real axis at
+       half the density */
     f.mach = sr.mach_from;
-    memcpy(ps, pb, sizeof pb);              /* in vacuo */
-    memcpy(xs, xb, sizeof(aeroel__cx) * (size_t)nb * (size_t)nd);
+    for (j = 0; j < nb; j++) lead[j] = 1;
     for (i = 6; i >= 1; i--) {
         f.density = ldexp(density, -i);
         for (j = 0; j < nb; j++) {
+            aeroel__cx p0 = pb[j];
+            if (!lead[j]) continue;
+            memcpy(xs, xb + (size_t)j * (size_t)nd, sizeof(aeroel__cx) * (size_t)nd);
             s_ = aeroel__pk_root(ae, &f, &pb[j], xb + (size_t)j * (size_t)nd, work, &res->nsolves);
-            if (s_ == AEROEL_ERR_NOCONV) break;
+            if (s_ == AEROEL_ERR_NOCONV || (s_ == AEROEL_OK && aeroel__pk_static(pb[j], kf / sr.mach_from))) {
+                pb[j] = p0;
+                memcpy(xb + (size_t)j * (size_t)nd, xs, sizeof(aeroel__cx) * (size_t)nd);
+                lead[j] = 0;
+                s_ = AEROEL_OK;
+            }
             if (s_ != AEROEL_OK) goto done;
-        }
-        if (s_ == AEROEL_ERR_NOCONV) {
-            /* a root running off already at a fraction of the density (a
-               wing unstable from the start): the first point starts from
-               the natural modes, as without the lead-in */
-            memcpy(pb, ps, sizeof pb);
-            memcpy(xb, xs, sizeof(aeroel__cx) * (size_t)nb * (size_t)nd);
-            s_ = AEROEL_OK;
-            break;
         }
     }
     f.density = density;
     mprev = sr.mach_from;
     /* the path: the points mach_from + k step; a step after which a branch
-       is not plainly its own continuation (aeroel__pk_plain) is undone and
-       halved, up to AEROEL__PK_HALVINGS times (TN-2121-like heavily damped
-       bending branches move fast and cross their neighbours: the Table 5
-       wing's first bending branch, in one step of 0.05, took its
-       neighbour's root and missed its own flutter at M 0.512) */
+       is not plainly its own continuation (aeroel__pk_plain), or has a
+       root that did not settle or is static (aeroel__pk_static), is undone
+       and halved, up to AEROEL__PK_HALVINGS times (TN-2121-like heavily
+       damped bending branches move fast and cross their neighbours: the
+       Table 5 wing's first bending branch, in one step of 0.05, took its
+       neighbour's root and missed its own flutter at M 0.512). At the
+       first point or the smallest step, a static branch ends there (dead;
+       the first one is said in res->pk_static): p-k's loads of harmonic
+       motion at k -> 0 have no damping and T(p) = T(-p), so its sign of
+       Re p means nothing, and a static root is divergence,
+       aeroel_divergence's. A root that settles nowhere else is a failure
+       that says which branch, where and how small the step was. */
     for (k = 0, h = sr.step, m = sr.mach_from; found < 0; ) {
         double mt = k == 0 ? sr.mach_from : m + h, mgrid = sr.mach_from + k * sr.step;
-        int plain = 1;
+        int plain = 1, last, fail = -1;
         if (k > 0 && mt > mgrid - 1e-12 * sr.step) mt = mgrid;   /* land on the grid */
         if (mt > sr.mach_to) mt = sr.mach_to;
+        last = k == 0 || !(h > sr.step * (1.0 / (1 << AEROEL__PK_HALVINGS)) * 1.5);
         f.mach = mt;
         memcpy(ps, pb, sizeof pb);
         memcpy(xs, xb, sizeof(aeroel__cx) * (size_t)nb * (size_t)nd);
@@ -9942,20 +9986,40 @@ static int aeroel__flutter_pk(aeroel_aeroelastic *ae, double density, double spe
         for (j = 0; j < nb; j++) {
             if (dead[j]) continue;
             s_ = aeroel__pk_root(ae, &f, &pb[j], xb + (size_t)j * (size_t)nd, work, &res->nsolves);
-            if (s_ == AEROEL_ERR_NOCONV && k > 0 && fabs(ps[j].im) * ae->wing.semichord < 0.05 * un * mt) {
-                /* a branch sinking to the real axis (k < 0.05): a static
-                   root, where the frequency iteration of p-k has nothing to
-                   settle on; divergence is aeroel_divergence's, so the
-                   branch ends here and the others go on */
-                dead[j] = 1;
-                pb[j] = aeroel__cxv(NAN, NAN);
+            if (s_ == AEROEL_ERR_NOCONV || (s_ == AEROEL_OK && aeroel__pk_static(pb[j], kf / mt))) {
+                /* static: settled with k < 1e-3 or aperiodic below k 0.05;
+                   or not settled, its frequency (here or at the last
+                   point) below k 0.05, sinking to the real axis where the
+                   frequency iteration has nothing to settle on */
+                int st = s_ == AEROEL_OK || fabs(pb[j].im) * kf < AEROEL__PK_KSTATIC * mt ||
+                         (k > 0 && fabs(ps[j].im) * kf < AEROEL__PK_KSTATIC * mt);
                 s_ = AEROEL_OK;
+                plain = 0;
+                if (!last) continue;
+                if (!st) { fail = j; break; }
+                dead[j] = 1;
+                if (!res->pk_static) { res->pk_static = j + 1; res->pk_static_mach = mt; }
+                pb[j] = aeroel__cxv(NAN, NAN);
                 continue;
             }
             if (s_ != AEROEL_OK) goto done;
             if (k > 0 && !aeroel__pk_plain(nd, ps, xs, pb, xb, j, omega0[j])) plain = 0;
         }
-        if (!plain && h > sr.step * (1.0 / (1 << AEROEL__PK_HALVINGS)) * 1.5) {
+        if (fail >= 0) {
+            char msg[256];
+            if (k == 0)
+                snprintf(msg, sizeof msg, "aeroel_flutter_pk: branch %d (natural mode %d, %.4g rad/s) settles "
+                         "nowhere at the first point, M %.6g (last root %.4g%+.4gi 1/s): start lower",
+                         fail + 1, fail + 1, omega0[fail], mt, pb[fail].re, pb[fail].im);
+            else
+                snprintf(msg, sizeof msg, "aeroel_flutter_pk: branch %d (natural mode %d, %.4g rad/s) settles "
+                         "nowhere at M %.6g (last root %.4g%+.4gi 1/s) with the step halved to %.3g, "
+                         "the least: a smaller step", fail + 1, fail + 1, omega0[fail], mt, pb[fail].re,
+                         pb[fail].im, h);
+            s_ = aeroel__fail(&ae->error, AEROEL_ERR_NOCONV, NULL, NULL, 0, 0.0, msg);
+            goto done;
+        }
+        if (!plain && !last) {
             memcpy(pb, ps, sizeof pb);          /* undone, halved */
             memcpy(xb, xs, sizeof(aeroel__cx) * (size_t)nb * (size_t)nd);
             memcpy(dead, deads, sizeof dead);
@@ -9989,8 +10053,16 @@ static int aeroel__flutter_pk(aeroel_aeroelastic *ae, double density, double spe
             if (!(mt > ml && mt < mu) || it % 3 == 2) mt = 0.5 * (ml + mu);
             pt = aeroel__cxadd(pl, aeroel__cxs(aeroel__cxsub(pu, pl), (mt - ml) / (mu - ml)));
             f.mach = mt;
-            if ((s_ = aeroel__pk_root(ae, &f, &pt, xb + (size_t)found * (size_t)nd, work, &res->nsolves)) != AEROEL_OK)
+            s_ = aeroel__pk_root(ae, &f, &pt, xb + (size_t)found * (size_t)nd, work, &res->nsolves);
+            if (s_ == AEROEL_ERR_NOCONV || (s_ == AEROEL_OK && aeroel__pk_static(pt, kf / mt))) {
+                char msg[256];
+                snprintf(msg, sizeof msg, "aeroel_flutter_pk: the flutter of branch %d (natural mode %d) between "
+                         "M %.6g and %.6g: its root %s at M %.6g (%.4g%+.4gi 1/s)", found + 1, found + 1, ml, mu,
+                         s_ == AEROEL_OK ? "is static" : "settles nowhere", mt, pt.re, pt.im);
+                s_ = aeroel__fail(&ae->error, AEROEL_ERR_NOCONV, NULL, NULL, 0, 0.0, msg);
                 goto done;
+            }
+            if (s_ != AEROEL_OK) goto done;
             if (pt.re > 0.0) {
                 mu = mt; pu = pt; gu = pt.re;
                 if (side == 1) gl *= 0.5;

@@ -550,6 +550,14 @@ static int cmd_flutter(const opts *o, const cli_wing *w, cli_model *m)
     if (o->pk && mdiv <= sr.mach_to && (r.type == AEROEL_STABLE || mdiv < r.mach))
         printf("note = p-k finds flutter only: static divergence comes first, at M = %.6g%s "
                "('aeroel divergence')\n", mdiv, mdiv < sr.mach_from ? ", below --from" : "");
+    /* a p-k branch ended as static: said, and flagged if no divergence of
+       the state space comes first (the branch would then be dropped
+       unexplained; never seen on the example wings) */
+    if (o->pk && r.pk_static)
+        printf("note = p-k branch %d (natural mode %d) became static at M = %.6g and was ended there%s\n",
+               r.pk_static, r.pk_static, r.pk_static_mach,
+               mdiv <= r.pk_static_mach ? " (past the divergence)"
+                                        : ", before any divergence: p-k cannot say whether it flutters; use the state space");
     if (r.type == AEROEL_STABLE) {
         printf("note = no %s for %g <= M <= %g\n", o->pk ? "flutter" : "instability", sr.mach_from, sr.mach_to);
         return 0;
