@@ -988,7 +988,8 @@ typedef struct aeroel_instability {
                                    frequency) ended as static (k < 0.05 and
                                    aperiodic, or its frequency sinking to
                                    zero: divergence, not flutter); 0 none */
-    double pk_static_mach;      /* where it ended (inf: none) */
+    double pk_static_mach;      /* where it ended (inf: none; the other
+                                   analyses leave both 0) */
 } aeroel_instability;
 
 AEROEL_DEF aeroel_search aeroel_search_default(void);
@@ -1060,12 +1061,15 @@ AEROEL_DEF int aeroel_divergence(aeroel_aeroelastic *ae, const aeroel_flow *flow
  * normalisation; the loads of harmonic motion at the reduced frequency
  * k = |Im p| b / U_n, iterated to consistency. The six lowest natural modes
  * are followed from mach_from (default step 0.05; reached from 1/64 of the
- * density; a step halved where a branch's vector decorrelates or two
- * branches meet; a branch that becomes static ends); the first whose
- * damping Re p turns positive is refined to tol. res->code is "PB" or "PT" (no
- * coalescence classification), res->nsolves the number of exact load
- * evaluations. Flutter only: a branch that becomes static (divergence) is
- * the business of aeroel_divergence. */
+ * density; a step halved where a branch's vector decorrelates, two
+ * branches meet or a root is static or does not settle; a branch that
+ * becomes static ends); the first whose damping Re p turns positive is
+ * refined to tol. res->code is "PB" or "PT" (no coalescence
+ * classification), res->nsolves the number of exact load evaluations.
+ * Flutter only: a branch that becomes static (divergence) is the business
+ * of aeroel_divergence; the first one ended is res->pk_static (1-based) at
+ * res->pk_static_mach. A root that settles nowhere else returns
+ * AEROEL_ERR_NOCONV with ae->error naming the branch, Mach number and step. */
 AEROEL_DEF int aeroel_flutter_pk(aeroel_aeroelastic *ae, const aeroel_flow *flow,
                                  const aeroel_search *o, aeroel_instability *res);
 
@@ -9831,7 +9835,7 @@ static int aeroel__pk_root(const aeroel_aeroelastic *ae, const aeroel_flow *f, a
         /* the frequency: the fixed point of w -> |Im p(w)|, by the secant on
            F(w) = |Im p(w)| - w once two points are known (plain substitution
            crawls or oscillates where |dg/dw| is near 1: goland_store's
-           torsion branch at M 0.397, g' = -0.72, did not settle in 40),
+           first branch at M 0.397, dg/dw = -0.72, did not settle in 40),
            its step at most 4 |F| and plain substitution if F did not change */
         wn = g;
         if (outer > 0 && F != F0 && w != w0) {

@@ -253,6 +253,15 @@ if [ -f "$f" ]; then
     "$AEROEL" flutter "$_w" --method pk --from 0.1 --to 0.15 >"$T/o" 2>"$T/e"
     check "p-k: divergence below --from said (M 0.0977)" \
         grep -q "^note = p-k finds flutter only: static divergence comes first, at M = 0.0977.*below --from" "$T/o"
+    # its first branch, static past the divergence, ended and said (it was
+    # dropped unsaid; from M 0.2 its root settled nowhere and p-k failed)
+    check "p-k: the branch ended static said, past the divergence" \
+        grep -q "^note = p-k branch 1 (natural mode 1) became static at M = 0.10[0-9]* and was ended there (past the divergence)" "$T/o"
+    # goland_store: p-k failed, its first branch's frequency substitution
+    # oscillating at M 0.397; the state space's 145.38 m/s within 1 %
+    "$AEROEL" flutter "$WINGS/goland_store.ini" --method pk >"$T/o" 2>"$T/e"
+    check "goland_store p-k: the state space's flutter speed (145.4 m/s) within 1 %" \
+        awk '$1 == "speed" { s = $3 } END { exit !(s > 143.9 && s < 146.8) }' "$T/o"
     # the V-g from above M_D: divergent from the first point, not 'none'
     # (the divergence root followed from M_D up to 0.2 took the lag root
     # sharing its shape, -0.62 1/s, and the summary said no instability)

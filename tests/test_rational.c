@@ -693,6 +693,86 @@ static void test_pk_vs_state(int all)
     printf("   %d wings: p-k against the state space |dM/M| <= %.2g, |domega/omega| <= %.2g\n", n, worst_m, worst_f);
 }
 
+/* 7b. p-k where its iterations failed ("did not converge within its cap"),
+ * against the state space with the same search: the same flutter (the
+ * tolerances of 7.), or, where the wing diverges first, no p-k flutter
+ * before the divergence and the branch that went static said
+ * (res->pk_static), never below M_D: a branch is never dropped where it
+ * could still flutter first. The reproducers: goland_store, whose first
+ * branch's frequency substitution oscillated (dg/dw = -0.72) at M 0.397;
+ * the Fig. 13 ply at -30 deg, a -0.35, step 0.2, whose flutter branch was
+ * static at the next point (0.85) and its flutter at 0.662 unreached; the
+ * Table 5 wing from M 0.2, past its divergence (0.106) at the first point;
+ * TN-2121 wing 13 swept forward (-45 deg), its bending branch aperiodic
+ * past the divergence (M 0.213: p-k then finds the flutter of the torsion
+ * branch at 0.792, the V-g's near 0.797) */
+static void test_pk_hard(void)
+{
+    static const struct { const char *name; double from, step, density; int flip; } cs[] = {
+        {"goland_store", 0.0, 0.0, 0.0, 0}, {"table5_m30_a035", 0.0, 0.2, 0.0, 0},
+        {"table5", 0.2, 0.0, 0.0, 0},       {"tn2121_13", 0.0, 0.0, 0.0, 1}};
+    int ic, n = 0;
+    TEST_GROUP("p-k against the state space where its iterations failed, 4 cases");
+    for (ic = 0; ic < (int)(sizeof cs / sizeof cs[0]); ic++) {
+        cli_wing cw;
+        cli_model cm;
+        aeroel_aeroelastic ae;
+        aeroel_search o;
+        aeroel_instability rs, rp;
+        char path[128], what[96];
+        double rho, md, ud;
+        int s;
+        snprintf(path, sizeof path, "examples/wings/%s.ini", cs[ic].name);
+        snprintf(what, sizeof what, "%s%s (from %g, step %g, density %g)", cs[ic].name,
+                 cs[ic].flip ? " swept forward" : "", cs[ic].from, cs[ic].step, cs[ic].density);
+        if (cli_load(&cw, path, -1)) { CHECK(0, "%s: load", what); continue; }
+        if (cs[ic].flip) { cw.val[K_SWEEP] = -cw.val[K_SWEEP]; cw.set[K_SWEEP] = 1; }
+        if (cli_build(&cw, -1, &cm)) { CHECK(0, "%s: build", what); continue; }
+        if (aeroel_aeroelastic_init(&ae, &cm.st, &cm.wing) != AEROEL_OK) {
+            CHECK(0, "%s: init", what);
+            cli_model_free(&cm);
+            continue;
+        }
+        rho = cs[ic].density > 0.0 ? cs[ic].density : cm.density;
+        memset(&o, 0, sizeof o);
+        o.mach_from = cs[ic].from;
+        o.step = cs[ic].step;
+        CHECK_STATUS(aeroel_stability(&ae, FLOW(rho, cm.speed_of_sound), &o, &rs), AEROEL_OK);
+        CHECK_STATUS(aeroel_divergence(&ae, FLOW(rho, cm.speed_of_sound), &md, &ud), AEROEL_OK);
+        s = aeroel_flutter_pk(&ae, FLOW(rho, cm.speed_of_sound), &o, &rp);
+        CHECK(s == AEROEL_OK, "%s: p-k status %d (%s)", what, s, ae.error.message);
+        if (s == AEROEL_OK) {
+            n++;
+            if (rp.type == AEROEL_FLUTTER) {
+                double un = rp.speed * cos(cm.wing.sweep_deg * 3.14159265358979323846 / 180.0);
+                CHECK(rp.frequency * cm.wing.semichord >= 1e-3 * un, "%s: p-k flutter at k = %.3g (a static root)",
+                      what, rp.frequency * cm.wing.semichord / un);
+            }
+            if (rs.type == AEROEL_FLUTTER) {
+                CHECK(rp.type == AEROEL_FLUTTER, "%s: p-k finds the state space's flutter (M %.5f)", what, rs.mach);
+                if (rp.type == AEROEL_FLUTTER) {
+                    CHECK_REL(rp.mach, rs.mach, 0.01, what);
+                    CHECK_REL(rp.frequency, rs.frequency, 0.02, "flutter frequency");
+                }
+            } else {
+                CHECK(rs.type == AEROEL_DIVERGENCE, "%s: the state space diverges", what);
+                CHECK(rp.type == AEROEL_STABLE || rp.mach > md, "%s: no p-k flutter before the divergence at M "
+                      "%.5f (p-k: M %.5f)", what, md, rp.mach);
+                CHECK(rp.pk_static >= 1, "%s: the branch that went static said", what);
+            }
+            if (rp.pk_static)
+                CHECK(rp.pk_static_mach >= md, "%s: branch %d ended static at M %.5f, past the divergence (M %.5f)",
+                      what, rp.pk_static, rp.pk_static_mach, md);
+            printf("   %s: state space %s M %.5f, p-k %s M %.5f %.4g rad/s; static branch %d at M %.5f (M_D %.5f)\n",
+                   what, aeroel_instability_name(rs.type), rs.mach, aeroel_instability_name(rp.type), rp.mach,
+                   rp.frequency, rp.pk_static, rp.pk_static_mach, md);
+        }
+        aeroel_aeroelastic_free(&ae);
+        cli_model_free(&cm);
+    }
+    printf("   %d cases\n", n);
+}
+
 /* 5. M_f of the Fig. 13 wing does not depend on n: the crossing Re lambda = 0
  * itself, not a threshold (issue 12: to 1e-5 for n = 12 ... 32) */
 static void test_mf_convergence(void)
@@ -770,6 +850,7 @@ void test_rational(void)
     test_mf_convergence();
     test_vg_vs_search(0);
     test_pk_vs_state(0);
+    test_pk_hard();
     test_vg_static_sign();
 }
 
