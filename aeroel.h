@@ -8619,9 +8619,10 @@ static void aeroel__rmatvec2(int n, const double *M, const double *x, double *y)
  * roots by the score of aeroel__vg_step (MAC less a quarter of the step in
  * lambda relative to the branch's scale), greedily. A step is accepted when
  * that assignment is every branch's own root, no two roots coincide (1e-6),
- * each MAC is >= 0.5 and each root lies no farther from its prediction than
+ * each MAC is >= 0.5, each root lies no farther from its prediction than
  * the predicted step (at least 5 % of the branch's scale: Newton can land
- * on another root, e.g. a real one, that the correlation alone accepts);
+ * on another root, e.g. a real one, that the correlation alone accepts)
+ * and no oscillating branch has become real;
  * otherwise it is halved, down to 1/16, where the MAC bound is dropped.
  * Returns 1 to decline (the caller then uses aeroel__coalescence). */
 #define AEROEL__COAL_HALVINGS 4
@@ -8700,6 +8701,12 @@ static int aeroel__ctrack_step(aeroel__ctrack *c, double mb, int depth, int accu
         double pi = a0 * li + a1 * c->lamp[2 * k + 1] + a2 * c->lamp2[2 * k + 1];
         double step = hypot(pr - lr, pi - li), fl = 0.05 * (hypot(lr, li) + c->md.omega[k]);
         if (!(hypot(l[0] - pr, l[1] - pi) <= (step > fl ? step : fl))) ok = 0;
+        /* an oscillating branch does not land on the real axis in one step
+           (TN-2121 wing 3's heavily damped B2, 241.6 - 181.8i at the onset,
+           took a real root at -112.9 that correlated with it, MAC >= 0.5,
+           within the predicted step; the tracking then said it had
+           closed its gap from 444.7 to 159.7 rad/s, against 309.4 to 3.78) */
+        if (li > 1e-3 * hypot(lr, li) && !(l[1] > 1e-6 * hypot(l[0], l[1]))) ok = 0;
     }
     if (ok) {                             /* greedy assignment: the identity? */
         int asg[6], used[6], n;

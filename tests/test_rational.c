@@ -2,7 +2,7 @@
  * 12): T(lambda) against the Schur complement of A formed here from A's
  * blocks, dT/dlambda against differences, every eigenvalue of A on T on the
  * example wings, the left vector and d lambda / dM, and the boundary search on
- * T against the full eigen-decompositions (make test: on 8 of the wings;
+ * T against the full eigen-decompositions (make test: on 9 of the wings;
  * build/tests rational-full, run by make sweep-check: on all 31). */
 #include <float.h>
 #include <stdlib.h>
@@ -21,9 +21,12 @@ static const char *const wing_files[] = {
 /* make test: the studies over the example wings (2. and 4.) on a set that
  * holds every kind of answer (TD, PB, BD flutter with and without
  * coalescence on T, DT and DB divergence, stable) and every family of
- * files; build/tests rational-full (make sweep-check) runs them on all 31 */
+ * files, and TN-2121 wing 3, whose heavily damped branches once took a real
+ * root on T (gaps 444.7 -> 159.7 rad/s on T, 309.4 -> 3.78 on the full
+ * path); build/tests rational-full (make sweep-check) runs them on all 31 */
 static const char *const wing_subset[] = {"goland", "table1_beam", "table5", "table5_m20_sweep_m20",
-                                          "table5_m30_a030", "table5_m70_a045", "tn2121_01", "tn2121_06"};
+                                          "table5_m30_a030", "table5_m70_a045", "tn2121_01", "tn2121_03",
+                                          "tn2121_06"};
 #define NSUBSET ((int)(sizeof wing_subset / sizeof wing_subset[0]))
 #define NSTUDY (all ? NWINGS : NSUBSET)
 #define STUDY_WING(i) (all ? wing_files[i] : wing_subset[i])
@@ -350,7 +353,7 @@ static void test_every_eigenvalue(int all)
     double worst = 0.0, worst_be = 0.0, worst_qr = 0.0;
     int nrefined = 0, ntotal = 0, npole = 0, nkappa = 0;
     TEST_GROUP(all ? "rational eigenproblem: every eigenvalue of A on T, every example wing, M = 0.3 and 0.7"
-                            : "rational eigenproblem: every eigenvalue of A on T, 8 example wings, M = 0.3 and 0.7");
+                            : "rational eigenproblem: every eigenvalue of A on T, 9 example wings, M = 0.3 and 0.7");
     for (iw = 0; iw < NSTUDY; iw++)
         for (im = 0; im < 2; im++) {
             rwing w;
@@ -535,7 +538,7 @@ static void test_search_paths(int all)
     int iw, nfast = 0, ncoal = 0, n = 0;
     double worst_m = 0.0, worst_f = 0.0;
     TEST_GROUP(all ? "boundary search: on T against the full eigen-decompositions, every example wing"
-                            : "boundary search: on T against the full eigen-decompositions, 8 example wings");
+                            : "boundary search: on T against the full eigen-decompositions, 9 example wings");
     for (iw = 0; iw < NSTUDY; iw++) {
         rwing w;
         aeroel_search o;
