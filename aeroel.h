@@ -176,6 +176,15 @@
  *                       followed along a parameter, warm-started on T;
  *                       multishift QR with aggressive early deflation for
  *                       large matrices
+ *   0.6.0 (2026-12-23)  the coalescence label from the gap near zero
+ *                       airspeed (not at mach_from) to the adjacent branch
+ *                       that closed most (the Table 5 theta -20 cells and
+ *                       several TN-2121 matched-density cells now read BD);
+ *                       p-k: a secant frequency iteration, static branches
+ *                       ended and said (aeroel_instability.pk_static,
+ *                       pk_static_mach); V-g: step halving on the
+ *                       divergence root and in the coalescence tracking
+ *                       on T; faster balancing and state matrix
  *
  * The licence (MIT) is at the end of this file.
  */
@@ -183,7 +192,7 @@
 #define AEROEL_H
 
 #define AEROEL_VERSION_MAJOR 0
-#define AEROEL_VERSION_MINOR 5
+#define AEROEL_VERSION_MINOR 6
 #define AEROEL_VERSION_PATCH 0
 
 #ifdef AEROEL_STATIC
