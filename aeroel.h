@@ -7310,6 +7310,53 @@ static void aeroel__schur_vectors(int n, double *t, int ldt,
     }
 }
 
+/* The residuals of the eigenvectors of T (aeroel__schur_vectors' blocked
+ * X, in x): rt[j] = ||T x_j - lambda_j x_j||_2 and xn[j] = ||x_j||_2 (a
+ * pair, x = x_j0 + i x_j, lambda = wr[j0] + i wi[j0]: in both entries).
+ * T must be zero below its subdiagonal (the Schur form is) and column j of
+ * X below row j + 1. T X by matrix products over the tiles that can be
+ * nonzero (row i of T starts at column i - 1, column j of X ends at row
+ * j + 1): ~n^3/3 flops, a sixth of A V. tmp: 64 n doubles; pack:
+ * AEROEL__GEMM_WS. */
+static void aeroel__schur_resid(int n, const double *t, int ldt, const double *x, int ldx,
+                                const double *wr, const double *wi, double *rt, double *xn,
+                                double *tmp, double *pack)
+{
+    int rb, cb, i, j;
+    for (j = 0; j < n; j++) { rt[j] = 0.0; xn[j] = 0.0; }
+    for (rb = 0; rb < n; rb += 64) {
+        int mr = n - rb < 64 ? n - rb : 64, k0 = rb > 0 ? rb - 1 : 0;
+        for (i = 0; i < mr * n; i++) tmp[i] = 0.0;
+        for (cb = 0; cb < n; cb += 64) {
+            int nc = n - cb < 64 ? n - cb : 64, k1 = cb + nc + 1 < n ? cb + nc + 1 : n;
+            if (k1 > k0)
+                aeroel__gemm(mr, nc, k1 - k0, 1.0, t + (size_t)rb * (size_t)ldt + k0, ldt, 1,
+                             x + (size_t)k0 * (size_t)ldx + cb, ldx, 1, tmp + cb, n, pack);
+        }
+        for (i = 0; i < mr; i++) {
+            const double *xr = x + (size_t)(rb + i) * (size_t)ldx, *ri = tmp + (size_t)i * (size_t)n;
+            for (j = 0; j < n; j++) {
+                if (wi[j] != 0.0 && j + 1 < n) {
+                    double rr = ri[j] - (wr[j] * xr[j] - wi[j] * xr[j + 1]);
+                    double rim = ri[j + 1] - (wr[j] * xr[j + 1] + wi[j] * xr[j]);
+                    rt[j] += rr * rr + rim * rim;
+                    xn[j] += xr[j] * xr[j] + xr[j + 1] * xr[j + 1];
+                    j++;
+                } else {
+                    double rr = ri[j] - wr[j] * xr[j];
+                    rt[j] += rr * rr;
+                    xn[j] += xr[j] * xr[j];
+                }
+            }
+        }
+    }
+    for (j = 0; j < n; j++) {
+        rt[j] = sqrt(rt[j]);
+        xn[j] = sqrt(xn[j]);
+        if (wi[j] != 0.0 && j + 1 < n) { rt[j + 1] = rt[j]; xn[j + 1] = xn[j]; j++; }
+    }
+}
+
 /* -------------------------------------------------------------------------- */
 /*  drivers                                                                    */
 /* -------------------------------------------------------------------------- */
@@ -7433,6 +7480,9 @@ static void aeroel__transpose(int n, double *a, int lda)
         }
 }
 
+/* eta = AEROEL__SCHUR_C n eps (||T||_F + |lambda|), see aeroel__eig_al2 */
+#define AEROEL__SCHUR_C 50.0
+
 /* workspace of aeroel__eig_core beyond its 2 n (scale, tau) */
 static size_t aeroel__eig_ws(int n)
 {
@@ -7442,9 +7492,12 @@ static size_t aeroel__eig_ws(int n)
 
 /* The eigen-decomposition of h (n x n, overwritten), normalised vectors in
  * v; with scaling = 0 the balancing permutes only. ws: 2 n +
- * aeroel__eig_ws(n) doubles. */
+ * aeroel__eig_ws(n) doubles. With bound != NULL (only where the blocked
+ * path runs, n - 1 > AEROEL__HESS_NX; bound: 2 n doubles, tc: n x n),
+ * bound[j] receives an upper bound on the residual ||A v_j - lambda_j v_j||
+ * of the returned unit vector, from the Schur form (see aeroel__eig_al2). */
 static int aeroel__eig_core(const aeroel_allocator *al, int n, double *h, double *wr, double *wi, double *v, int ldv, int scaling,
-                            double *ws, int *perm)
+                            double *ws, int *perm, double *tc, double *bound)
 {
     double *scale = ws, *tau = ws + n, *work = ws + 2 * (size_t)n;
     int lo, hi, i, j, st;
@@ -7459,7 +7512,27 @@ static int aeroel__eig_core(const aeroel_allocator *al, int n, double *h, double
     if (st != AEROEL_OK) return st;
 
     /* V = P D Q X */
+    if (bound) memcpy(tc, h, sizeof(double) * (size_t)n * (size_t)n);
     aeroel__schur_vectors(n, h, n, wr, wi, v, ldv, work, n - 1 > AEROEL__HESS_NX);
+    if (bound) {
+        /* T x_j - lambda_j x_j, X (in h) against the copy tc of T */
+        double *rt = bound, *xn = bound + n, tf = 0.0, tsc = 0.0, dmax = 1.0;
+        aeroel__schur_resid(n, tc, n, h, n, wr, wi, rt, xn, work, work + 64 * (size_t)n);
+        for (i = 0; i < n; i++)   /* ||T||_F, scaled against overflow */
+            for (j = i > 0 ? i - 1 : 0; j < n; j++) {
+                double e = fabs(tc[(size_t)i * (size_t)n + (size_t)j]);
+                if (e > tsc) { tf = 1.0 + tf * (tsc / e) * (tsc / e); tsc = e; }
+                else if (e > 0.0) tf += (e / tsc) * (e / tsc);
+            }
+        tf = tsc * sqrt(tf);
+        for (i = lo; i <= hi; i++)
+            if (scale[i] > dmax) dmax = scale[i];
+        for (j = 0; j < n; j++) {   /* eta_j ||x_j|| first; the rest after D */
+            double lam = fabs(wr[j]) + fabs(wi[j]);
+            rt[j] += AEROEL__SCHUR_C * (double)n * AEROEL__EPS * (tf + lam) * xn[j];
+            xn[j] = dmax;
+        }
+    }
     for (i = lo; i <= hi; i++)
         if (scale[i] != 1.0)
             for (j = 0; j < n; j++) v[(size_t)i * (size_t)ldv + (size_t)j] *= scale[i];
@@ -7477,6 +7550,33 @@ static int aeroel__eig_core(const aeroel_allocator *al, int n, double *h, double
                 v[(size_t)i * (size_t)ldv + (size_t)j] = v[(size_t)perm[i] * (size_t)ldv + (size_t)j];
                 v[(size_t)perm[i] * (size_t)ldv + (size_t)j] = t;
             }
+    if (bound) {
+        /* bound_j = dmax (||r_j|| + eta_j ||x_j||) / ||D Q x_j||, the norms
+         * of the columns before normalisation, scaled against overflow */
+        double *vn = work, *vs = work + n;
+        for (j = 0; j < n; j++) { vn[j] = 0.0; vs[j] = 0.0; }
+        for (i = 0; i < n; i++) {
+            const double *vi = v + (size_t)i * (size_t)ldv;
+            for (j = 0; j < n; j++) {
+                double e = fabs(vi[j]);
+                if (e > vs[j]) { vn[j] = 1.0 + vn[j] * (vs[j] / e) * (vs[j] / e); vs[j] = e; }
+                else if (e > 0.0) vn[j] += (e / vs[j]) * (e / vs[j]);
+            }
+        }
+        for (j = 0; j < n; j++) {
+            int pair = wi[j] != 0.0 && j + 1 < n;
+            double nv;
+            if (pair) {   /* the 2-norm of the complex column: both parts */
+                double s0 = vs[j], s1 = vs[j + 1], m = s0 > s1 ? s0 : s1;
+                nv = m > 0.0 ? m * sqrt(vn[j] * (s0 / m) * (s0 / m) + vn[j + 1] * (s1 / m) * (s1 / m)) : 0.0;
+            } else {
+                nv = vs[j] * sqrt(vn[j]);
+            }
+            bound[j] = nv > 0.0 ? bound[n + j] * (bound[j] / nv) : HUGE_VAL;
+            if (!(bound[j] <= HUGE_VAL)) bound[j] = HUGE_VAL;   /* NaN: not accepted */
+            if (pair) { bound[j + 1] = bound[j]; j++; }
+        }
+    }
 
     /* normalise: unit 2-norm, largest-modulus component real and positive */
     for (j = 0; j < n; j++) {
@@ -7544,31 +7644,43 @@ AEROEL_DEF int aeroel_eigvals(int n, double *a, int lda, double *wr, double *wi)
     return aeroel__eigvals_al(NULL, n, a, lda, wr, wi);
 }
 
-static int aeroel__eig_al(const aeroel_allocator *al, int n, const double *a, int lda, double *wr,
-                          double *wi, double *v, int ldv)
+/* aeroel_eig with an allocator. check (for the tests): 0 as aeroel_eig;
+ * 1 every residual by A V, the check the bound below stands in for; 2 the
+ * bound and A V both, the decisions by A V. stats (NULL or 3 ints): the
+ * number of eigenvalues whose residual was computed on A, the number found
+ * poor (refined), and (check 2) the number whose residual on A exceeds its
+ * bound. */
+static int aeroel__eig_al2(const aeroel_allocator *al, int n, const double *a, int lda, double *wr,
+                           double *wi, double *v, int ldv, int check, int *stats)
 {
-    double *h, *hs, *ws, *res, *v2 = NULL, tol;
-    int *perm, i, j, st, e, bad = 0;
+    double *h, *hs, *ws, *res, *v2 = NULL, *tc = NULL, *bound = NULL, tol;
+    int *perm, i, j, st, e, bad = 0, nchk = 0, nviol = 0, useb = check != 1 && n - 1 > AEROEL__HESS_NX;
     size_t nn;
+    if (stats) stats[0] = stats[1] = stats[2] = 0;
     if (!a || !wr || !wi || !v) return AEROEL_ERR_NULL;
     if (ldv < n) return AEROEL_ERR_SIZE;
     if ((st = aeroel__eig_check(n, a, lda)) != AEROEL_OK) return st;
     nn = (size_t)n * (size_t)n;
-    h = (double *)aeroel__alloc(al, sizeof(double) * (2 * nn + 3 * (size_t)n + aeroel__eig_ws(n)));
+    h = (double *)aeroel__alloc(al, sizeof(double) * ((useb ? 3 : 2) * nn + (useb ? 5 : 3) * (size_t)n +
+                                                      aeroel__eig_ws(n)));
     perm = (int *)aeroel__alloc(al, sizeof(int) * (size_t)n);
     if (!h || !perm) { if (h) aeroel__free(al, h); if (perm) aeroel__free(al, perm); return AEROEL_ERR_NOMEM; }
     hs = h + nn;
     res = hs + nn;
     ws = res + n;
+    if (useb) {
+        bound = ws + 2 * (size_t)n + aeroel__eig_ws(n);
+        tc = bound + 2 * (size_t)n;
+    }
     /* always to max|a| ~ 1: the back-substitution's overflow guards then
        hold for defective eigenvalues too (it once returned NaN vectors for a
        nilpotent matrix with an entry of 1e60) */
     e = aeroel__pow2_scale(n, a, lda, h, n, 1);
     memcpy(hs, h, sizeof(double) * nn);
-    st = aeroel__eig_core(al, n, h, wr, wi, v, ldv, 1, ws, perm);
+    st = aeroel__eig_core(al, n, h, wr, wi, v, ldv, 1, ws, perm, tc, bound);
     if (st == AEROEL_OK && !aeroel__trace_ok(n, hs, n, wr)) {   /* see aeroel__trace_ok */
         memcpy(h, hs, sizeof(double) * nn);
-        st = aeroel__eig_core(al, n, h, wr, wi, v, ldv, 0, ws, perm);
+        st = aeroel__eig_core(al, n, h, wr, wi, v, ldv, 0, ws, perm, tc, bound);
         if (st == AEROEL_OK && !aeroel__trace_ok(n, hs, n, wr)) st = AEROEL_ERR_NOCONV;
     }
     /* Balancing makes the eigenvalues accurate, but a vector comes back
@@ -7579,26 +7691,59 @@ static int aeroel__eig_al(const aeroel_allocator *al, int n, const double *a, in
      * the accurate eigenvalue on the unbalanced matrix recompute it (a
      * backward-stable solve: residual ~ eps max|a|); kept if better. */
     tol = 1e-10 * n;
-    /* The check costs 2 n^3 flops, and it is always made: a bound from the
-     * balancing, kappa(D) ||B||_F, once let it be skipped, but the vectors
-     * of back substitution through D carry no such guarantee (a fuzzed
-     * 8 x 8 matrix with subnormal couplings: residual 0.29 max|a| for a
-     * simple, well separated eigenvalue). Above AEROEL__HESS_NX + 1 rows
-     * A V is one matrix product into h (free now), the residuals of all
-     * columns then summed row by row (aeroel__eig_resid_all). */
+    /* Every pair is checked: a bound from the balancing alone, kappa(D)
+     * ||B||_F, once let the check be skipped, but the vectors of back
+     * substitution through D carry no such guarantee (a fuzzed 8 x 8
+     * matrix with subnormal couplings: residual 0.29 max|a| for a simple,
+     * well separated eigenvalue). Up to AEROEL__HESS_NX + 1 rows each
+     * residual is computed on A. Above, A V (2 n^3 flops) is replaced by a
+     * bound from the Schur form (n^3/3 flops, aeroel__eig_core): with
+     * B = D^-1 P^T A P D the balanced matrix, y = Q x the vector before D,
+     * v' = P D y,
+     *   A v' - lambda v' = P D (B y - lambda y),
+     *   B y - lambda y = Q (T x - lambda x) + (B Q - Q T) x
+     *                    + (B - lambda I)(y - Q x),
+     * so ||A v' - lambda v'|| / ||v'|| <= max(D) (||r|| + eta ||x||) /
+     * ||v'||, r = T x - lambda x computed from T and X (any failure of the
+     * back substitution shows in it), eta ||x|| covering the backward error
+     * of the orthogonal reduction ||B Q - Q T|| (measured here ~2 sqrt(n)
+     * eps ||T||_F, <= 0.23 n eps ||T||_F at n >= 100; [GVL Sec. 7.5.6])
+     * and the rounding of y = fl(Q x), with eta = 50 n eps (||T||_F +
+     * |lambda|), 200 times what was measured. What D does to the vector
+     * (the failures above) is in max(D) / ||v'|| exactly. A pair whose bound
+     * clears tol has a residual below tol, so it would not have been
+     * refined: the others get their residual on A (one by one, or A V by
+     * one matrix product into h, free now, when more than n / 16 need it),
+     * and the decisions, hence the vectors, are those of checking every
+     * pair on A (tests/test_eig_blocked.c checks both, bit for bit, and
+     * residual <= bound on matrices that need refinement). */
     if (st == AEROEL_OK) {
-        if (n - 1 > AEROEL__HESS_NX) {
+        if (useb)   /* the eigenvalues whose bound does not clear tol */
+            for (j = 0; j < n; j++) {
+                if (bound[j] > tol) nchk++;
+                if (wi[j] != 0.0 && j + 1 < n) j++;
+            }
+        if (useb && check == 0 && nchk <= n / 16) {
+            for (j = 0; j < n; j++) {
+                res[j] = bound[j] > tol ? aeroel__eig_residual(n, hs, wr, wi, v, ldv, j) : bound[j];
+                if (wi[j] != 0.0 && j + 1 < n) { res[j + 1] = res[j]; j++; }
+            }
+        } else if (n - 1 > AEROEL__HESS_NX) {
             aeroel__eig_resid_all(n, hs, wr, wi, v, ldv, h, res, ws);
+            nchk = n;
         } else {
             for (j = 0; j < n; j++) {
                 res[j] = aeroel__eig_residual(n, hs, wr, wi, v, ldv, j);
                 if (wi[j] != 0.0 && j + 1 < n) { res[j + 1] = res[j]; j++; }
             }
+            nchk = n;
         }
         for (j = 0; j < n; j++) {
             if (res[j] > tol) bad++;
+            if (useb && check == 2 && !(res[j] <= bound[j])) nviol++;
             if (wi[j] != 0.0 && j + 1 < n) j++;
         }
+        if (stats) { stats[0] = nchk; stats[1] = bad; stats[2] = nviol; }
     }
     if (st == AEROEL_OK && bad) {
         aeroel__cx *T = (aeroel__cx *)aeroel__alloc(al, sizeof(aeroel__cx) * (nn + (size_t)n));
@@ -7677,6 +7822,12 @@ done:
         for (j = 0; j < n; j++)
             if (!aeroel__finite(v[(size_t)i * (size_t)ldv + (size_t)j])) return AEROEL_ERR_NOCONV;
     return AEROEL_OK;
+}
+
+static int aeroel__eig_al(const aeroel_allocator *al, int n, const double *a, int lda, double *wr,
+                          double *wi, double *v, int ldv)
+{
+    return aeroel__eig_al2(al, n, a, lda, wr, wi, v, ldv, 0, NULL);
 }
 
 AEROEL_DEF int aeroel_eig(int n, const double *a, int lda, double *wr, double *wi, double *v,

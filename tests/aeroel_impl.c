@@ -17,6 +17,11 @@ void aeroel_test_balance(int n, double *a, int lda, int *plo, int *phi, double *
 {
     aeroel__balance(n, a, lda, plo, phi, scale, perm, scaling);
 }
+int aeroel_test_eig_al2(int n, const double *a, int lda, double *wr, double *wi, double *v, int ldv, int check,
+                        int *stats)
+{
+    return aeroel__eig_al2(NULL, n, a, lda, wr, wi, v, ldv, check, stats);
+}
 void aeroel_test_eig_resid_all(int n, const double *a, const double *wr, const double *wi, const double *v,
                                int ldv, double *r, double *res, double *ws)
 {

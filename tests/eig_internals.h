@@ -15,6 +15,8 @@ int aeroel_test_aed(int n, double *h, int ldh, int ktop, int kbot, int nw, int w
                     int zlo, int zhi, double *wr, double *wi, double *sr, double *si, int *pns, int *pnd,
                     double *ws);
 void aeroel_test_balance(int n, double *a, int lda, int *plo, int *phi, double *scale, int *perm, int scaling);
+int aeroel_test_eig_al2(int n, const double *a, int lda, double *wr, double *wi, double *v, int ldv, int check,
+                        int *stats);
 void aeroel_test_eig_resid_all(int n, const double *a, const double *wr, const double *wi, const double *v,
                                int ldv, double *r, double *res, double *ws);
 double aeroel_test_eig_residual(int n, const double *a, const double *wr, const double *wi, const double *v,

@@ -727,6 +727,93 @@ static void test_resid_all(void)
            res[jc], big);
 }
 
+/* aeroel_eig's residual check above the crossover, by the bound from the
+ * Schur form (check 0, as aeroel_eig), against checking every pair on A
+ * (check 1, the check it replaces) and both (check 2): the same status,
+ * eigenvalues and vectors bit for bit, the same pairs refined, and no
+ * residual on A above its bound. The matrices: the fuzzed ones of
+ * tests/fuzz/regress/linalg whose vectors needed refinement (subnormal
+ * couplings, entries to 1e120), each as the leading block of a direct sum
+ * with a random 100 x 100 block (so n > AEROEL__HESS_NX + 1), and an aero
+ * matrix that needs none. Between them they take every branch: no pair
+ * over its bound, a few (their residuals one by one), many (A V). */
+#ifdef AEROEL_SEPARATE_IMPL
+#define EIG_AL2(n, a, lda, wr, wi, v, ldv, c, s) aeroel_test_eig_al2(n, a, lda, wr, wi, v, ldv, c, s)
+#else
+#define EIG_AL2(n, a, lda, wr, wi, v, ldv, c, s) aeroel__eig_al2(NULL, n, a, lda, wr, wi, v, ldv, c, s)
+#endif
+static void test_schur_bound(void)
+{
+    static const double f8a[64] = {
+      4.9406564584124654e-324, 2.2250738585072014e-308, 4.5976654589692327e-75, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308,
+      2.2250738585072014e-308, 2.2250738585072014e-308, 4.9406564584124654e-324, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308,
+      2.2250738585072014e-308, 1.0, -8.0, -8.0, -8.0, -8.0, -8.0, -8.0,
+      -8.0, -8.0, -8.0, -8.0, -8.0, -8.0, -8.0, -8.0,
+      -8.0, -8.0, -8.0, -8.0, -8.0, -8.0, -8.0, -8.0,
+      -8.0, -8.0, -8.0, -8.0, -8.0, -8.0, -8.0, -8.0,
+      -8.0, -8.0, -8.0, -8.0, -8.0, -8.0, -8.0, -8.0,
+      -8.0, -8.0, -8.0, -8.0, -8.0, -8.0, -8.0, -8.0,
+    };
+    static const double f8b[64] = {
+      4.9406564584124654e-324, 3.5052249884731132e-310, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308,
+      2.2250738585072014e-308, 2.2250738585072014e-308, 0.0, -8.0, 0.0, -8.0, -2.4119118969619563e-142, 2.2250738585072014e-308,
+      2.2250738585072014e-308, 24.602432977077772, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308,
+      2.2250738585072014e-308, 2.3125, 0.0, -8.0, 0.0, -8.0, -2.4119118969619563e-142, -8.0,
+      3.7255127417264425e-308, 2.2250738585072014e-308, -6.8125, -8.0, -8.0, -8.0, 0.0, -8.0,
+      0.0, -8.0, -2.4119118969619563e-142, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 4.9406564584124654e-324,
+      2.2250738585072014e-308, 24.602432977077772, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308,
+      2.2250738585072014e-308, 2.3125, 0.0, -8.0, 0.0, -8.0, -2.4119118969619563e-142, 2.2250738585072014e-308,
+    };
+    static const double f6[36] = {
+      4.8125, 1000000.0, 7.875, -4.2500000000000003e-08, -3.1875, -3.65625,
+      3.9390272871143622e-134, -80000000000.0, 1000000.0, 1000000.0, 1000000.0, 1000000.0,
+      1000000.0, 1000000.0, 1000000.0, -3.9375, 1.4058533129758727e+31, 5.125,
+      -7.23828125, 0.5, 1.625, -7.8108382167428174e-113, -3.9375, 1.4058533129758727e-29,
+      -1.0025205409043291e+120, -1.0025205409043291e+120, -1.0025205409043291e+120, -1.0025205409043291e+120, -1.0025205409043291e+120, -1.0025201152356831e+120,
+      -1.0025205409043291e+120, -1.0025205409043291e+120, -1.0025202873987012e+120, -1.205302052207032e+88, 4.9540503556588355e-257, -4.25,
+    };
+    static const double *const fz[3] = { f8a, f8b, f6 };
+    static const int nf[3] = { 8, 8, 6 };
+    static const char *const names[4] = { "defective-null-space", "eig-residual-skip-8x8", "singular-1e120", "aero" };
+    static double a[160 * 160], v[3][160 * 160];
+    double wr[3][160], wi[3][160];
+    int c, m, k, i, j, few = 0, many = 0, none = 0;
+    TEST_GROUP("eig, the residual check by the Schur-form bound against the check on A");
+    for (c = 0; c < 4; c++) {
+        int n = c < 3 ? 100 + nf[c] : 150, st[3], stats[3][3];
+        if (c < 3) {
+            memset(a, 0, sizeof(double) * (size_t)(n * n));
+            for (i = 0; i < nf[c]; i++)
+                for (j = 0; j < nf[c]; j++) a[i * n + j] = fz[c][i * nf[c] + j];
+            bseed = 11 + (unsigned long long)c;
+            for (i = nf[c]; i < n; i++)
+                for (j = nf[c]; j < n; j++) a[i * n + j] = brnd();
+        } else {
+            bseed = 4243;
+            make_aero(50, 50, a);
+        }
+        for (k = 0; k < 3; k++) st[k] = EIG_AL2(n, a, n, wr[k], wi[k], v[k], n, k, stats[k]);
+        CHECK(st[0] == AEROEL_OK && st[1] == AEROEL_OK && st[2] == AEROEL_OK, "bound %s: status %d %d %d",
+              names[c], st[0], st[1], st[2]);
+        for (k = 1; k < 3; k++) {
+            m = memcmp(wr[0], wr[k], sizeof(double) * (size_t)n) || memcmp(wi[0], wi[k], sizeof(double) * (size_t)n) ||
+                memcmp(v[0], v[k], sizeof(double) * (size_t)(n * n));
+            CHECK(!m, "bound %s: check 0 and check %d differ", names[c], k);
+        }
+        CHECK(stats[0][1] == stats[1][1] && stats[2][1] == stats[1][1], "bound %s: refined %d, %d, %d", names[c],
+              stats[0][1], stats[1][1], stats[2][1]);
+        CHECK(stats[2][2] == 0, "bound %s: %d residuals above their bound", names[c], stats[2][2]);
+        CHECK(stats[0][0] >= stats[0][1], "bound %s: %d refined, only %d checked on A", names[c], stats[0][1],
+              stats[0][0]);
+        if (stats[0][0] == 0) none++;
+        else if (stats[0][0] <= n / 16 && stats[0][1] > 0) few++;
+        else if (stats[0][0] == n && stats[0][1] > 0) many++;
+        printf("   %s n = %d: %d of %d eigenvalues checked on A, %d refined\n", names[c], n, stats[0][0], n,
+               stats[0][1]);
+    }
+    CHECK(none >= 1 && few >= 1 && many >= 1, "bound: branches taken: none %d, few %d, many %d", none, few, many);
+}
+
 int main(void)
 {
     static double a[BN * BN], d[BN * BN];
@@ -821,6 +908,7 @@ int main(void)
     known("aero", 300, a, NULL, NULL, 0.0);
 
     test_resid_all();
+    test_schur_bound();
     test_multishift();
     test_wings();
 
