@@ -5450,8 +5450,24 @@ static void aeroel__dot2(int m, const double *x0, const double *x1,
 #define AEROEL__GM 64
 #define AEROEL__GEMM_WS (AEROEL__GK * AEROEL__GN + 2 * AEROEL__GM * AEROEL__GK)
 
-static void aeroel__gemm_tile(int kb, const double *ap, const double *bp, double *c, int ldc,
-                              int mr, int nr, double alpha)
+/* On x86-64 under GCC (5 and later) or Clang the tile is compiled twice:
+ * as it stands, and for AVX2 by a target attribute (the same C, four
+ * lanes to a vector instead of SSE2's two); aeroel__gemm takes the AVX2
+ * copy where the CPU and the OS support it (__builtin_cpu_supports, asked
+ * on each call: no state is kept). FMA is not enabled for the copy, so
+ * it performs the same IEEE operations in the same order and gives the
+ * same bits (tests/test_eig_blocked.c compares them). Elsewhere, or with
+ * AEROEL_NO_AVX2 defined, only the portable tile exists. */
+#if !defined(AEROEL_NO_AVX2) && defined(__x86_64__) && (defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 5))
+#define AEROEL__AVX2 1
+#define AEROEL__TILE_BODY static __inline__ __attribute__((always_inline))
+#else
+#define AEROEL__AVX2 0
+#define AEROEL__TILE_BODY static
+#endif
+
+AEROEL__TILE_BODY void aeroel__gemm_tile_body(int kb, const double *ap, const double *bp, double *c, int ldc,
+                                              int mr, int nr, double alpha)
 {
     /* A is packed with every entry twice (a0 a0 a1 a1 ...), so that each
      * pair of accumulators (cI0, cI1), (cI2, cI3) is one product of two
@@ -5492,11 +5508,39 @@ static void aeroel__gemm_tile(int kb, const double *ap, const double *bp, double
     }
 }
 
-static void aeroel__gemm(int m, int n, int k, double alpha, const double *a, int ars, int acs,
-                         const double *b, int brs, int bcs, double *c, int ldc, double *pack)
+static void aeroel__gemm_tile(int kb, const double *ap, const double *bp, double *c, int ldc,
+                              int mr, int nr, double alpha)
+{
+    aeroel__gemm_tile_body(kb, ap, bp, c, ldc, mr, nr, alpha);
+}
+
+#if AEROEL__AVX2
+__attribute__((target("avx2"))) static void aeroel__gemm_tile_avx2(int kb, const double *ap, const double *bp,
+                                                                  double *c, int ldc, int mr, int nr,
+                                                                  double alpha)
+{
+    aeroel__gemm_tile_body(kb, ap, bp, c, ldc, mr, nr, alpha);
+}
+#endif
+
+/* 1 where aeroel__gemm runs the AVX2 tile */
+static int aeroel__gemm_avx2(void)
+{
+#if AEROEL__AVX2
+    return __builtin_cpu_supports("avx2") ? 1 : 0;
+#else
+    return 0;
+#endif
+}
+
+/* aeroel__gemm with the tile chosen by kern: 1 the AVX2 copy (only where
+ * aeroel__gemm_avx2() says so), 0 the portable one */
+static void aeroel__gemm_k(int kern, int m, int n, int k, double alpha, const double *a, int ars, int acs,
+                           const double *b, int brs, int bcs, double *c, int ldc, double *pack)
 {
     double *bp = pack, *ap = pack + (size_t)AEROEL__GK * AEROEL__GN;
     int pk, jn, im, i, j, p, q;
+    (void)kern;
     for (pk = 0; pk < k; pk += AEROEL__GK) {
         int kb = k - pk < AEROEL__GK ? k - pk : AEROEL__GK;
         for (jn = 0; jn < n; jn += AEROEL__GN) {
@@ -5522,14 +5566,30 @@ static void aeroel__gemm(int m, int n, int k, double alpha, const double *a, int
                     for (j = 0; j < nb; j += 4) {
                         const double *pa = ap + 2 * (size_t)i * (size_t)kb, *pb = bp + (size_t)j * (size_t)kb;
                         double *pc = c + (size_t)(im + i) * (size_t)ldc + jn + j;
-                        if (mb - i >= 4 && nb - j >= 4)
+                        int tm = mb - i < 4 ? mb - i : 4, tn = nb - j < 4 ? nb - j : 4;
+#if AEROEL__AVX2
+                        if (kern) {
+                            if (tm == 4 && tn == 4)
+                                aeroel__gemm_tile_avx2(kb, pa, pb, pc, ldc, 4, 4, alpha);
+                            else
+                                aeroel__gemm_tile_avx2(kb, pa, pb, pc, ldc, tm, tn, alpha);
+                            continue;
+                        }
+#endif
+                        if (tm == 4 && tn == 4)
                             aeroel__gemm_tile(kb, pa, pb, pc, ldc, 4, 4, alpha);
                         else
-                            aeroel__gemm_tile(kb, pa, pb, pc, ldc, mb - i < 4 ? mb - i : 4, nb - j < 4 ? nb - j : 4, alpha);
+                            aeroel__gemm_tile(kb, pa, pb, pc, ldc, tm, tn, alpha);
                     }
             }
         }
     }
+}
+
+static void aeroel__gemm(int m, int n, int k, double alpha, const double *a, int ars, int acs,
+                         const double *b, int brs, int bcs, double *c, int ldc, double *pack)
+{
+    aeroel__gemm_k(aeroel__gemm_avx2(), m, n, k, alpha, a, ars, acs, b, brs, bcs, c, ldc, pack);
 }
 
 /* Householder reflector [GVL Alg. 5.1.1, LAPACK normalisation v(0) = 1]:

@@ -22,6 +22,12 @@ int aeroel_test_eig_al2(int n, const double *a, int lda, double *wr, double *wi,
 {
     return aeroel__eig_al2(NULL, n, a, lda, wr, wi, v, ldv, check, stats);
 }
+int aeroel_test_gemm_avx2(void) { return aeroel__gemm_avx2(); }
+void aeroel_test_gemm_k(int kern, int m, int n, int k, double alpha, const double *a, int ars, int acs,
+                        const double *b, int brs, int bcs, double *c, int ldc, double *pack)
+{
+    aeroel__gemm_k(kern, m, n, k, alpha, a, ars, acs, b, brs, bcs, c, ldc, pack);
+}
 void aeroel_test_eig_resid_all(int n, const double *a, const double *wr, const double *wi, const double *v,
                                int ldv, double *r, double *res, double *ws)
 {

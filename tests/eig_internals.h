@@ -17,6 +17,9 @@ int aeroel_test_aed(int n, double *h, int ldh, int ktop, int kbot, int nw, int w
 void aeroel_test_balance(int n, double *a, int lda, int *plo, int *phi, double *scale, int *perm, int scaling);
 int aeroel_test_eig_al2(int n, const double *a, int lda, double *wr, double *wi, double *v, int ldv, int check,
                         int *stats);
+int aeroel_test_gemm_avx2(void);
+void aeroel_test_gemm_k(int kern, int m, int n, int k, double alpha, const double *a, int ars, int acs,
+                        const double *b, int brs, int bcs, double *c, int ldc, double *pack);
 void aeroel_test_eig_resid_all(int n, const double *a, const double *wr, const double *wi, const double *v,
                                int ldv, double *r, double *res, double *ws);
 double aeroel_test_eig_residual(int n, const double *a, const double *wr, const double *wi, const double *v,

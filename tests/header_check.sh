@@ -1,6 +1,7 @@
 #!/bin/sh
 # tests/header_check.sh - aeroel.h compiles warning-free (-Werror) as C99 and
-# as C++, with and without AEROEL_STATIC, and as C99 with -Wconversion
+# as C++, with and without AEROEL_STATIC (C99 also with AEROEL_NO_AVX2,
+# the matrix product's portable tile alone), and as C99 with -Wconversion
 # -Wsign-conversion, under every compiler present, and keeps no writable
 # global state. Prints "N passed, N failed".
 pass=0; fail=0
@@ -13,7 +14,7 @@ try() {   # description, command...
 }
 for cc in gcc clang; do
     command -v $cc > /dev/null || continue
-    for st in "" "-DAEROEL_STATIC"; do
+    for st in "" "-DAEROEL_STATIC" "-DAEROEL_NO_AVX2"; do
         try "$cc C99 $st" $cc -std=c99 -Wall -Wextra -pedantic -Werror -O2 $st -I. -c "$T/a.c" -o "$T/$cc$st.o"
     done
     # for codes that build with -Wconversion -Wsign-conversion (issue 11)

@@ -19,6 +19,8 @@
 #define aeroel__eig_resid_all aeroel_test_eig_resid_all
 #define aeroel__eig_residual aeroel_test_eig_residual
 #define aeroel__form_q aeroel_test_form_q
+#define aeroel__gemm_avx2 aeroel_test_gemm_avx2
+#define aeroel__gemm_k aeroel_test_gemm_k
 #define aeroel__hess_ws aeroel_test_hess_ws
 #define aeroel__hessenberg aeroel_test_hessenberg
 #define aeroel__hessenberg_unblocked aeroel_test_hessenberg_unblocked
@@ -727,6 +729,58 @@ static void test_resid_all(void)
            res[jc], big);
 }
 
+/* The matrix product (aeroel__gemm_k) with either tile: the portable one
+ * against a plain triple loop, within the rounding bound of a sum of k + 2
+ * terms (|error| <= (k + 2) u sum |terms|, u = 1.1e-16; 2.2e-16 used),
+ * and the AVX2 copy (where the CPU has it) against the portable one bit for
+ * bit: without FMA it performs the same operations in the same order.
+ * Shapes: edges of every block size (4, AEROEL__GM = 64, AEROEL__GK = 128,
+ * AEROEL__GN = 256), A and B plain and transposed, alpha != 1. */
+static void test_gemm_kernels(void)
+{
+    static const int shapes[][3] = { { 5, 7, 3 }, { 64, 256, 128 }, { 131, 263, 270 }, { 1, 300, 129 }, { 70, 1, 2 } };
+    static double a[300 * 300], b[300 * 300], c0[300 * 300], c1[300 * 300], cr[300 * 300], ab[300 * 300];
+    static double pack[AEROEL__GEMM_WS];
+    int s, tr, i, j, p, avx = aeroel__gemm_avx2(), worst_ok = 1, same = 1;
+    double worst = 0.0;
+    TEST_GROUP("eig, the matrix product: portable tile against a triple loop, AVX2 tile against the portable");
+    bseed = 99;
+    for (s = 0; s < 5; s++)
+        for (tr = 0; tr < 4; tr++) {   /* bit 0: A transposed, bit 1: B transposed */
+            int m = shapes[s][0], n = shapes[s][1], k = shapes[s][2];
+            int ars = tr & 1 ? 1 : k, acs = tr & 1 ? m : 1, brs = tr & 2 ? 1 : n, bcs = tr & 2 ? k : 1;
+            const double alpha = -0.75;
+            for (i = 0; i < m * k; i++) a[i] = brnd();
+            for (i = 0; i < k * n; i++) b[i] = brnd();
+            for (i = 0; i < m * n; i++) c0[i] = c1[i] = cr[i] = brnd();
+            for (i = 0; i < m; i++)
+                for (j = 0; j < n; j++) {
+                    double sum = 0.0, sa = fabs(cr[i * n + j]);
+                    for (p = 0; p < k; p++) {
+                        double t = alpha * a[i * ars + p * acs] * b[p * brs + j * bcs];
+                        sum += t;
+                        sa += fabs(t);
+                    }
+                    cr[i * n + j] += sum;
+                    ab[i * n + j] = sa;
+                }
+            aeroel__gemm_k(0, m, n, k, alpha, a, ars, acs, b, brs, bcs, c0, n, pack);
+            for (i = 0; i < m * n; i++) {
+                double e = fabs(c0[i] - cr[i]) / ((k + 2) * 2.2e-16 * ab[i]);
+                if (e > worst) worst = e;
+                if (!(e <= 1.0)) worst_ok = 0;
+            }
+            if (avx) {
+                aeroel__gemm_k(1, m, n, k, alpha, a, ars, acs, b, brs, bcs, c1, n, pack);
+                if (memcmp(c0, c1, sizeof(double) * (size_t)(m * n))) same = 0;
+            }
+        }
+    CHECK(worst_ok, "gemm: portable tile off the triple loop by %.3g of the rounding bound", worst);
+    if (avx) CHECK(same, "gemm: the AVX2 tile's bits differ from the portable one's");
+    printf("   portable tile within %.2e of the rounding bound; AVX2 tile %s\n", worst,
+           avx ? (same ? "the same bits" : "DIFFERENT bits") : "not available here");
+}
+
 /* aeroel_eig's residual check above the crossover, by the bound from the
  * Schur form (check 0, as aeroel_eig), against checking every pair on A
  * (check 1, the check it replaces) and both (check 2): the same status,
@@ -907,6 +961,7 @@ int main(void)
     make_aero(110, 80, a);
     known("aero", 300, a, NULL, NULL, 0.0);
 
+    test_gemm_kernels();
     test_resid_all();
     test_schur_bound();
     test_multishift();
