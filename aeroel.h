@@ -5287,8 +5287,9 @@ AEROEL_DEF int aeroel_symeig(int n, double *a, int lda, double *w, double *v, in
  *      perturbed to smin = max(eps |lambda|, tiny), running rescaling
  *      against overflow), v = Q x, the balancing is undone and v is
  *      normalised; every pair's residual |A v - lambda v| is checked
- *      (one product A V above 97 rows) and a poor one refined by inverse
- *      iteration.
+ *      (above 97 rows through a bound from the Schur form, T x - lambda x,
+ *      on A only where the bound does not clear the tolerance) and a poor
+ *      one refined by inverse iteration.
  *
  * Storage is row-major, so every kernel runs along rows: reflectors applied
  * from the left update three (or m) contiguous rows, those applied from the
@@ -5440,7 +5441,8 @@ static void aeroel__dot2(int m, const double *x0, const double *x1,
  * AEROEL__GK) are packed in 4-wide strips (zero-padded at the edges; A's
  * entries twice each), and a 4 x 4 tile of C is accumulated in registers
  * over a K block; the tile's rows of four lanes vectorise at -O2 (21 GF/s
- * at n = 800 here; single-threaded OpenBLAS, AVX-512: 53). Every entry of
+ * at n = 800 here with SSE2, more with the AVX2 copy below;
+ * single-threaded OpenBLAS, AVX-512: 53). Every entry of
  * C sums its K block in order p = 0, 1, ..., whatever its position, so a
  * row gets the same result whichever rows and columns are computed with
  * it. pack:
