@@ -7574,7 +7574,11 @@ static int aeroel__eig_core(const aeroel_allocator *al, int n, double *h, double
     if (st != AEROEL_OK) return st;
 
     /* V = P D Q X */
-    if (bound) memcpy(tc, h, sizeof(double) * (size_t)n * (size_t)n);
+    if (bound) {   /* T, zero below its subdiagonal (what aeroel__schur_resid reads) */
+        memcpy(tc, h, sizeof(double) * (size_t)n * (size_t)n);
+        for (i = 2; i < n; i++)
+            for (j = 0; j < i - 1; j++) tc[(size_t)i * (size_t)n + (size_t)j] = 0.0;
+    }
     aeroel__schur_vectors(n, h, n, wr, wi, v, ldv, work, n - 1 > AEROEL__HESS_NX);
     if (bound) {
         /* T x_j - lambda_j x_j, X (in h) against the copy tc of T */
