@@ -19,6 +19,8 @@
 #define aeroel__eig_resid_all aeroel_test_eig_resid_all
 #define aeroel__eig_residual aeroel_test_eig_residual
 #define aeroel__form_q aeroel_test_form_q
+#define aeroel__gemm_avx2 aeroel_test_gemm_avx2
+#define aeroel__gemm_k aeroel_test_gemm_k
 #define aeroel__hess_ws aeroel_test_hess_ws
 #define aeroel__hessenberg aeroel_test_hessenberg
 #define aeroel__hessenberg_unblocked aeroel_test_hessenberg_unblocked
@@ -727,6 +729,145 @@ static void test_resid_all(void)
            res[jc], big);
 }
 
+/* The matrix product (aeroel__gemm_k) with either tile: the portable one
+ * against a plain triple loop, within the rounding bound of a sum of k + 2
+ * terms (|error| <= (k + 2) u sum |terms|, u = 1.1e-16; 2.2e-16 used),
+ * and the AVX2 copy (where the CPU has it) against the portable one bit for
+ * bit: without FMA it performs the same operations in the same order.
+ * Shapes: edges of every block size (4, AEROEL__GM = 64, AEROEL__GK = 128,
+ * AEROEL__GN = 256), A and B plain and transposed, alpha != 1. */
+static void test_gemm_kernels(void)
+{
+    static const int shapes[][3] = { { 5, 7, 3 }, { 64, 256, 128 }, { 131, 263, 270 }, { 1, 300, 129 }, { 70, 1, 2 } };
+    static double a[300 * 300], b[300 * 300], c0[300 * 300], c1[300 * 300], cr[300 * 300], ab[300 * 300];
+    static double pack[AEROEL__GEMM_WS];
+    int s, tr, i, j, p, avx = aeroel__gemm_avx2(), worst_ok = 1, same = 1;
+    double worst = 0.0;
+    TEST_GROUP("eig, the matrix product: portable tile against a triple loop, AVX2 tile against the portable");
+    bseed = 99;
+    for (s = 0; s < 5; s++)
+        for (tr = 0; tr < 4; tr++) {   /* bit 0: A transposed, bit 1: B transposed */
+            int m = shapes[s][0], n = shapes[s][1], k = shapes[s][2];
+            int ars = tr & 1 ? 1 : k, acs = tr & 1 ? m : 1, brs = tr & 2 ? 1 : n, bcs = tr & 2 ? k : 1;
+            const double alpha = -0.75;
+            for (i = 0; i < m * k; i++) a[i] = brnd();
+            for (i = 0; i < k * n; i++) b[i] = brnd();
+            for (i = 0; i < m * n; i++) c0[i] = c1[i] = cr[i] = brnd();
+            for (i = 0; i < m; i++)
+                for (j = 0; j < n; j++) {
+                    double sum = 0.0, sa = fabs(cr[i * n + j]);
+                    for (p = 0; p < k; p++) {
+                        double t = alpha * a[i * ars + p * acs] * b[p * brs + j * bcs];
+                        sum += t;
+                        sa += fabs(t);
+                    }
+                    cr[i * n + j] += sum;
+                    ab[i * n + j] = sa;
+                }
+            aeroel__gemm_k(0, m, n, k, alpha, a, ars, acs, b, brs, bcs, c0, n, pack);
+            for (i = 0; i < m * n; i++) {
+                double e = fabs(c0[i] - cr[i]) / ((k + 2) * 2.2e-16 * ab[i]);
+                if (e > worst) worst = e;
+                if (!(e <= 1.0)) worst_ok = 0;
+            }
+            if (avx) {
+                aeroel__gemm_k(1, m, n, k, alpha, a, ars, acs, b, brs, bcs, c1, n, pack);
+                if (memcmp(c0, c1, sizeof(double) * (size_t)(m * n))) same = 0;
+            }
+        }
+    CHECK(worst_ok, "gemm: portable tile off the triple loop by %.3g of the rounding bound", worst);
+    if (avx) CHECK(same, "gemm: the AVX2 tile's bits differ from the portable one's");
+    printf("   portable tile within %.2e of the rounding bound; AVX2 tile %s\n", worst,
+           avx ? (same ? "the same bits" : "DIFFERENT bits") : "not available here");
+}
+
+/* aeroel_eig's residual check above the crossover, by the bound from the
+ * Schur form (check 0, as aeroel_eig), against checking every pair on A
+ * (check 1, the check it replaces) and both (check 2): the same status,
+ * eigenvalues and vectors bit for bit, the same pairs refined, and no
+ * residual on A above its bound. The matrices: the fuzzed ones of
+ * tests/fuzz/regress/linalg whose vectors needed refinement (subnormal
+ * couplings, entries to 1e120), each as the leading block of a direct sum
+ * with a random 100 x 100 block (so n > AEROEL__HESS_NX + 1), and an aero
+ * matrix that needs none. Between them they take every branch: no pair
+ * over its bound, a few (their residuals one by one), many (A V). */
+#ifdef AEROEL_SEPARATE_IMPL
+#define EIG_AL2(n, a, lda, wr, wi, v, ldv, c, s) aeroel_test_eig_al2(n, a, lda, wr, wi, v, ldv, c, s)
+#else
+#define EIG_AL2(n, a, lda, wr, wi, v, ldv, c, s) aeroel__eig_al2(NULL, n, a, lda, wr, wi, v, ldv, c, s)
+#endif
+static void test_schur_bound(void)
+{
+    static const double f8a[64] = {
+      4.9406564584124654e-324, 2.2250738585072014e-308, 4.5976654589692327e-75, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308,
+      2.2250738585072014e-308, 2.2250738585072014e-308, 4.9406564584124654e-324, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308,
+      2.2250738585072014e-308, 1.0, -8.0, -8.0, -8.0, -8.0, -8.0, -8.0,
+      -8.0, -8.0, -8.0, -8.0, -8.0, -8.0, -8.0, -8.0,
+      -8.0, -8.0, -8.0, -8.0, -8.0, -8.0, -8.0, -8.0,
+      -8.0, -8.0, -8.0, -8.0, -8.0, -8.0, -8.0, -8.0,
+      -8.0, -8.0, -8.0, -8.0, -8.0, -8.0, -8.0, -8.0,
+      -8.0, -8.0, -8.0, -8.0, -8.0, -8.0, -8.0, -8.0,
+    };
+    static const double f8b[64] = {
+      4.9406564584124654e-324, 3.5052249884731132e-310, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308,
+      2.2250738585072014e-308, 2.2250738585072014e-308, 0.0, -8.0, 0.0, -8.0, -2.4119118969619563e-142, 2.2250738585072014e-308,
+      2.2250738585072014e-308, 24.602432977077772, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308,
+      2.2250738585072014e-308, 2.3125, 0.0, -8.0, 0.0, -8.0, -2.4119118969619563e-142, -8.0,
+      3.7255127417264425e-308, 2.2250738585072014e-308, -6.8125, -8.0, -8.0, -8.0, 0.0, -8.0,
+      0.0, -8.0, -2.4119118969619563e-142, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 4.9406564584124654e-324,
+      2.2250738585072014e-308, 24.602432977077772, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308,
+      2.2250738585072014e-308, 2.3125, 0.0, -8.0, 0.0, -8.0, -2.4119118969619563e-142, 2.2250738585072014e-308,
+    };
+    static const double f6[36] = {
+      4.8125, 1000000.0, 7.875, -4.2500000000000003e-08, -3.1875, -3.65625,
+      3.9390272871143622e-134, -80000000000.0, 1000000.0, 1000000.0, 1000000.0, 1000000.0,
+      1000000.0, 1000000.0, 1000000.0, -3.9375, 1.4058533129758727e+31, 5.125,
+      -7.23828125, 0.5, 1.625, -7.8108382167428174e-113, -3.9375, 1.4058533129758727e-29,
+      -1.0025205409043291e+120, -1.0025205409043291e+120, -1.0025205409043291e+120, -1.0025205409043291e+120, -1.0025205409043291e+120, -1.0025201152356831e+120,
+      -1.0025205409043291e+120, -1.0025205409043291e+120, -1.0025202873987012e+120, -1.205302052207032e+88, 4.9540503556588355e-257, -4.25,
+    };
+    static const double *const fz[3] = { f8a, f8b, f6 };
+    static const int nf[3] = { 8, 8, 6 };
+    static const char *const names[4] = { "defective-null-space", "eig-residual-skip-8x8", "singular-1e120", "aero" };
+    static double a[160 * 160], v[3][160 * 160];
+    double wr[3][160], wi[3][160];
+    int c, m, k, i, j, few = 0, many = 0, none = 0;
+    TEST_GROUP("eig, the residual check by the Schur-form bound against the check on A");
+    for (c = 0; c < 4; c++) {
+        int n = c < 3 ? 100 + nf[c] : 150, st[3], stats[3][3];
+        if (c < 3) {
+            memset(a, 0, sizeof(double) * (size_t)(n * n));
+            for (i = 0; i < nf[c]; i++)
+                for (j = 0; j < nf[c]; j++) a[i * n + j] = fz[c][i * nf[c] + j];
+            bseed = 11 + (unsigned long long)c;
+            for (i = nf[c]; i < n; i++)
+                for (j = nf[c]; j < n; j++) a[i * n + j] = brnd();
+        } else {
+            bseed = 4243;
+            make_aero(50, 50, a);
+        }
+        for (k = 0; k < 3; k++) st[k] = EIG_AL2(n, a, n, wr[k], wi[k], v[k], n, k, stats[k]);
+        CHECK(st[0] == AEROEL_OK && st[1] == AEROEL_OK && st[2] == AEROEL_OK, "bound %s: status %d %d %d",
+              names[c], st[0], st[1], st[2]);
+        for (k = 1; k < 3; k++) {
+            m = memcmp(wr[0], wr[k], sizeof(double) * (size_t)n) || memcmp(wi[0], wi[k], sizeof(double) * (size_t)n) ||
+                memcmp(v[0], v[k], sizeof(double) * (size_t)(n * n));
+            CHECK(!m, "bound %s: check 0 and check %d differ", names[c], k);
+        }
+        CHECK(stats[0][1] == stats[1][1] && stats[2][1] == stats[1][1], "bound %s: refined %d, %d, %d", names[c],
+              stats[0][1], stats[1][1], stats[2][1]);
+        CHECK(stats[2][2] == 0, "bound %s: %d residuals above their bound", names[c], stats[2][2]);
+        CHECK(stats[0][0] >= stats[0][1], "bound %s: %d refined, only %d checked on A", names[c], stats[0][1],
+              stats[0][0]);
+        if (stats[0][0] == 0) none++;
+        else if (stats[0][0] <= n / 16 && stats[0][1] > 0) few++;
+        else if (stats[0][0] == n && stats[0][1] > 0) many++;
+        printf("   %s n = %d: %d of %d eigenvalues checked on A, %d refined\n", names[c], n, stats[0][0], n,
+               stats[0][1]);
+    }
+    CHECK(none >= 1 && few >= 1 && many >= 1, "bound: branches taken: none %d, few %d, many %d", none, few, many);
+}
+
 int main(void)
 {
     static double a[BN * BN], d[BN * BN];
@@ -820,7 +961,9 @@ int main(void)
     make_aero(110, 80, a);
     known("aero", 300, a, NULL, NULL, 0.0);
 
+    test_gemm_kernels();
     test_resid_all();
+    test_schur_bound();
     test_multishift();
     test_wings();
 
