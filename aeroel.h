@@ -5347,21 +5347,6 @@ AEROEL_DEF int aeroel_symeig(int n, double *a, int lda, double *w, double *v, in
  * (superword-level parallelism) even at -O2 and without restrict, since no
  * load has to be moved across a store. */
 
-/* x . y over m contiguous entries */
-static double aeroel__dot(int m, const double *x, const double *y)
-{
-    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-    int i;
-    for (i = 0; i + 3 < m; i += 4) {
-        s0 += x[i] * y[i];
-        s1 += x[i + 1] * y[i + 1];
-        s2 += x[i + 2] * y[i + 2];
-        s3 += x[i + 3] * y[i + 3];
-    }
-    for (; i < m; i++) s0 += x[i] * y[i];
-    return (s0 + s2) + (s1 + s3);
-}
-
 /* y += alpha x over m contiguous entries */
 static void aeroel__axpy(int m, double alpha, const double *x, double *y)
 {
@@ -5422,7 +5407,7 @@ static void aeroel__axpy_2(int m, double a0, double a1, const double *x,
 }
 
 /* The partial sums of x . y into acc[0..3] (x . y = (acc[0] + acc[2]) +
- * (acc[1] + acc[3]), the sums of aeroel__dot), vectorised as
+ * (acc[1] + acc[3]), as aeroel__dot adds them), vectorised as
  * aeroel__dot2v below */
 static void aeroel__dotv(int m, const double *x, const double *y, double *acc)
 {
@@ -5436,6 +5421,14 @@ static void aeroel__dotv(int m, const double *x, const double *y, double *acc)
     }
     acc[0] = s0; acc[1] = s1; acc[2] = s2; acc[3] = s3;
     for (; i < m; i++) acc[0] += x[i] * y[i];
+}
+
+/* x . y over m contiguous entries: aeroel__dotv's sums, added */
+static double aeroel__dot(int m, const double *x, const double *y)
+{
+    double acc[4];
+    aeroel__dotv(m, x, y, acc);
+    return (acc[0] + acc[2]) + (acc[1] + acc[3]);
 }
 
 /* The partial sums of (x0 . y, x1 . y) into acc[0..3] (x0 . y = acc[0] +
