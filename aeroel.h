@@ -4517,7 +4517,7 @@ static int aeroel__state_matrix(aeroel_aeroelastic *ae, const aeroel_flow *flow,
     aeroel__chol_solve(nd, Mt, R, split ? 2 * nd + 2 * nl : ns, ns);
     for (i = 0; split && i < nd; i++) {  /* E (scratch) holds M^-1 P_v0, M^-1 P_phi */
         double *ri = R + (size_t)i * (size_t)ns, *wi = E + (size_t)i * (size_t)(2 * nl);
-        memcpy(wi, ri + 2 * nd, sizeof(double) * 2 * (size_t)nl);
+        memcpy(wi, ri + 2 * (size_t)nd, sizeof(double) * 2 * (size_t)nl);
         for (g = 0; g < ld.ninput; g++)
             for (k = 0; k < ld.nlag; k++)
                 for (m = 0; m < nl; m++)
@@ -8131,7 +8131,8 @@ static int aeroel__coalescence(aeroel_aeroelastic *ae, double density, double so
     om = sg + (size_t)AEROEL__COAL_PATH * (size_t)nm;
     s_ = aeroel__vg_track(ae, density, sos, AEROEL__COAL_PATH, mach, nm, sg, om, 1.0, 1);
     res->nclassify = AEROEL__COAL_PATH;
-    if (s_ == AEROEL_OK) aeroel__coal_judge(nm, om, sg + last * nm, om + last * nm, gk, wk, res);
+    if (s_ == AEROEL_OK)
+        aeroel__coal_judge(nm, om, sg + (size_t)last * (size_t)nm, om + (size_t)last * (size_t)nm, gk, wk, res);
     aeroel__free(&ae->alloc, sg);
     return s_;
 }
