@@ -430,10 +430,10 @@ static const char *mode_meaning(const char *code, int pk)
     if (!strcmp(code, "TD")) return "flutter, torsion-dominant, two branches coalescing in frequency";
     if (!strcmp(code, "PB"))
         return pk ? "flutter, bending-dominant (p-k: coalescence not classified)"
-                  : "flutter, bending-dominant, one branch losing its damping (no coalescence)";
+                  : "flutter, bending-dominant, one branch losing damping, no coalescence";
     if (!strcmp(code, "PT"))
         return pk ? "flutter, torsion-dominant (p-k: coalescence not classified)"
-                  : "flutter, torsion-dominant, one branch losing its damping (no coalescence)";
+                  : "flutter, torsion-dominant, one branch losing damping, no coalescence";
     if (!strcmp(code, "DT")) return "static divergence driven by the twist";
     if (!strcmp(code, "DB")) return "static divergence driven by the bending slope through sweep";
     return "none";
@@ -552,16 +552,17 @@ static int cmd_flutter(const opts *o, const cli_wing *w, cli_model *m)
     /* also below M0: the wing is then divergent over the whole range, and
        'type = none' alone would read as stable */
     if (o->pk && mdiv <= sr.mach_to && (r.type == AEROEL_STABLE || mdiv < r.mach))
-        printf("note = p-k finds flutter only: static divergence comes first, at M = %.6g%s "
-               "('aeroel divergence')\n", mdiv, mdiv < sr.mach_from ? ", below --from" : "");
+        printf("note = p-k finds flutter only: static divergence comes first, at M = %.6g\n"
+               "note = (%s'aeroel divergence')\n", mdiv, mdiv < sr.mach_from ? "below --from; " : "");
     /* a p-k branch ended as static: said, and flagged if no divergence of
        the state space comes first (the branch would then be dropped
        unexplained; never seen on the example wings) */
     if (o->pk && r.pk_static)
-        printf("note = p-k branch %d (natural mode %d) became static at M = %.6g and was ended there%s\n",
+        printf("note = p-k branch %d (natural mode %d) became static at M = %.6g\nnote = and was ended there%s\n",
                r.pk_static, r.pk_static, r.pk_static_mach,
                mdiv <= r.pk_static_mach ? " (past the divergence)"
-                                        : ", before any divergence: p-k cannot say whether it flutters; use the state space");
+                                        : ", before any divergence: p-k cannot say whether\n"
+                                          "note = it flutters; use the state space");
     if (r.type == AEROEL_STABLE) {
         printf("note = no %s for %g <= M <= %g\n", o->pk ? "flutter" : "instability", sr.mach_from, sr.mach_to);
         return 0;
@@ -590,8 +591,9 @@ static int cmd_flutter(const opts *o, const cli_wing *w, cli_model *m)
     if (r.at_start)
         printf("note = unstable at the first Mach number searched (%g): check the input\n", sr.mach_from);
     if (!r.resolved)
-        printf("note = the unstable mode is natural mode %d of %d, beyond what %d functions per field "
-               "resolve: not a converged result, raise [model] modes\n", r.branch, m->st.ndof, m->nfun);
+        printf("note = the unstable mode is natural mode %d of %d, beyond what %d functions\n"
+               "note = per field resolve: not a converged result, raise [model] modes\n", r.branch,
+               m->st.ndof, m->nfun);
     return 0;
 }
 
@@ -695,8 +697,8 @@ static int cmd_divergence(const opts *o, const cli_wing *w, cli_model *m)
         /* library limitation: its fixed-point iteration in M can step past the
          * compressible fit's range (M <= CLI_MACH_MAX) before converging */
         printf("speed = nan\nmach = nan\ndynamic_pressure = nan\ndensity = %.6g\nspeed_of_sound = %.6g\n"
-               "aero = compressible\nnote = undetermined: the divergence iteration left the compressible "
-               "range M <= %g (try --aero incompressible for the static estimate)\n",
+               "aero = compressible\nnote = undetermined: the divergence iteration left the compressible\n"
+               "note = range M <= %g (try --aero incompressible for the static estimate)\n",
                m->density, m->speed_of_sound, (double)CLI_MACH_MAX);
         return 0;
     }

@@ -265,11 +265,13 @@ if [ -f "$f" ]; then
     _w="$WINGS/table5_m30_sweep_m40.ini"
     "$AEROEL" flutter "$_w" --method pk --from 0.1 --to 0.15 >"$T/o" 2>"$T/e"
     check "p-k: divergence below --from said (M 0.0977)" \
-        grep -q "^note = p-k finds flutter only: static divergence comes first, at M = 0.0977.*below --from" "$T/o"
+        sh -c "grep -q '^note = p-k finds flutter only: static divergence comes first, at M = 0.0977' '$T/o' &&
+               grep -q '^note = (below --from; ' '$T/o'"
     # its first branch, static past the divergence, ended and said (it was
     # dropped unsaid; from M 0.2 its root settled nowhere and p-k failed)
     check "p-k: the branch ended static said, past the divergence" \
-        grep -q "^note = p-k branch 1 (natural mode 1) became static at M = 0.10[0-9]* and was ended there (past the divergence)" "$T/o"
+        sh -c "grep -q '^note = p-k branch 1 (natural mode 1) became static at M = 0.10[0-9]*\$' '$T/o' &&
+               grep -q '^note = and was ended there (past the divergence)' '$T/o'"
     # goland_store: p-k failed, its first branch's frequency substitution
     # oscillating at M 0.397; the state space's 145.38 m/s within 1 %
     "$AEROEL" flutter "$WINGS/goland_store.ini" --method pk >"$T/o" 2>"$T/e"
