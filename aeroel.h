@@ -798,6 +798,10 @@ typedef struct aeroel_aeroelastic {
                                    L^2 / planform area (varying) */
     double *mem;                /* precomputed span integrals and scratch */
     aeroel_allocator alloc;     /* the structure's */
+    aeroel_modes modes;         /* internal: the structure's natural modes,
+                                   computed by the first analysis that needs
+                                   them, for the M and K copied in modes_key */
+    double *modes_key;
     aeroel_error error;         /* why the last call that took this object
                                    failed (status 0 if it did not) */
 } aeroel_aeroelastic;
@@ -1373,6 +1377,26 @@ AEROEL_DEF const char *aeroel_strerror(int status)
 }
 
 static int aeroel__finite(double x) { return x == x && x - x == 0.0; }
+
+/* 1 iff the m x n block (row-major, leading dimension lda) is all finite:
+ * x * 0 is 0 for finite x and NaN for Inf or NaN, and four independent sums
+ * of it run about 5x faster than a test per entry (28 -> 6 us at 234 x 234;
+ * the state matrix is checked at every solve) */
+static int aeroel__finite_block(int m, int n, const double *a, int lda)
+{
+    int i, j;
+    for (i = 0; i < m; i++) {
+        const double *r = a + (size_t)i * (size_t)lda;
+        double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+        for (j = 0; j + 4 <= n; j += 4) {
+            s0 += r[j] * 0.0; s1 += r[j + 1] * 0.0;
+            s2 += r[j + 2] * 0.0; s3 += r[j + 3] * 0.0;
+        }
+        for (; j < n; j++) s0 += r[j] * 0.0;
+        if (!(s0 + s1 + s2 + s3 == 0.0)) return 0;
+    }
+    return 1;
+}
 
 /* -------------------------------------------------------------------------- */
 /*  why a call failed (aeroel_error)                                           */
@@ -4002,6 +4026,31 @@ AEROEL_DEF void aeroel_aeroelastic_free(aeroel_aeroelastic *ae)
     if (!ae) return;
     if (ae->mem) aeroel__free(&ae->alloc, ae->mem);
     ae->mem = NULL;
+    aeroel_modes_free(&ae->modes);
+    if (ae->modes_key) aeroel__free(&ae->alloc, ae->modes_key);
+    ae->modes_key = NULL;
+}
+
+/* the natural modes of ae's structure, computed once (0.55 ms at 36
+ * functions, once or twice per boundary search) and again only if the
+ * structure's M or K has changed since (a structure rebuilt in place under
+ * the object; the comparison costs ~2 us) */
+static int aeroel__ae_modes(aeroel_aeroelastic *ae, const aeroel_modes **md)
+{
+    const aeroel_structure *st = ae->st;
+    size_t nn = (size_t)st->ndof * (size_t)st->ndof, sz = sizeof(double) * nn;
+    if (!ae->modes.omega || !ae->modes_key || ae->modes.ndof != st->ndof ||
+        memcmp(ae->modes_key, st->M, sz) != 0 || memcmp(ae->modes_key + nn, st->K, sz) != 0) {
+        aeroel_modes_free(&ae->modes);
+        if (ae->modes_key) aeroel__free(&ae->alloc, ae->modes_key);
+        ae->modes_key = (double *)aeroel__alloc(&ae->alloc, 2 * sz);
+        if (!ae->modes_key) return AEROEL_ERR_NOMEM;
+        AEROEL__TRY(aeroel_modes_compute(st, &ae->modes));
+        memcpy(ae->modes_key, st->M, sz);
+        memcpy(ae->modes_key + nn, st->K, sz);
+    }
+    *md = &ae->modes;
+    return AEROEL_OK;
 }
 
 static int aeroel__aeroelastic_init(aeroel_aeroelastic *ae, const aeroel_structure *st,
@@ -4330,13 +4379,10 @@ static void aeroel__tip_damping(const aeroel_structure *st, const aeroel__loads 
  * sound of 1e300, a subnormal Mach number): refuse, as the header says */
 static int aeroel__state_finite(aeroel_aeroelastic *ae, const double *A, int ns, int lda)
 {
-    int i, j;
-    for (i = 0; i < ns; i++)
-        for (j = 0; j < ns; j++)
-            if (!aeroel__finite(A[(size_t)i * (size_t)lda + (size_t)j]))
-                return aeroel__fail(&ae->error, AEROEL_ERR_RANGE, NULL, "flow", 0, 0.0,
-                                    "the state matrix overflows for this flow and wing "
-                                    "(dynamic pressure or U / b out of range)");
+    if (!aeroel__finite_block(ns, ns, A, lda))
+        return aeroel__fail(&ae->error, AEROEL_ERR_RANGE, NULL, "flow", 0, 0.0,
+                            "the state matrix overflows for this flow and wing "
+                            "(dynamic pressure or U / b out of range)");
     return AEROEL_OK;
 }
 
@@ -5218,9 +5264,7 @@ AEROEL_DEF int aeroel_symeig(int n, double *a, int lda, double *w, double *v, in
     int i, j, p, q, sweep, e;
     if (!a || !w) return AEROEL_ERR_NULL;
     if (n < 1 || lda < n || (v && ldv < n)) return AEROEL_ERR_SIZE;
-    for (i = 0; i < n; i++)
-        for (j = 0; j < n; j++)
-            if (!aeroel__finite(a[(size_t)i * (size_t)lda + (size_t)j])) return AEROEL_ERR_NONFINITE;
+    if (!aeroel__finite_block(n, n, a, lda)) return AEROEL_ERR_NONFINITE;
     /* to max|a| in [0.5, 1): the sums of squares of the convergence test
        can then neither overflow (entries >~ 1e154) nor underflow (<~ 1e-162) */
     e = aeroel__pow2_scale(n, a, lda, a, lda, 1);
@@ -7478,12 +7522,8 @@ static void aeroel__schur_resid(int n, const double *t, int ldt, const double *x
  * n x n entries, never the padding of lda */
 static int aeroel__eig_check(int n, const double *a, int lda)
 {
-    int i, j;
     if (n < 1 || lda < n) return AEROEL_ERR_SIZE;
-    for (i = 0; i < n; i++)
-        for (j = 0; j < n; j++)
-            if (!aeroel__finite(a[(size_t)i * (size_t)lda + (size_t)j])) return AEROEL_ERR_NONFINITE;
-    return AEROEL_OK;
+    return aeroel__finite_block(n, n, a, lda) ? AEROEL_OK : AEROEL_ERR_NONFINITE;
 }
 
 /* the last check of the drivers: no Inf or NaN leaves with status OK */
@@ -8010,13 +8050,14 @@ static void aeroel__set_code(char code[4], const char *s)
 /* The convergence guard of aeroel_instability: the natural mode with the
  * largest share |phi_k^T M q|^2 / (q^H M q) of the displacements q of
  * column j of v (j, j+1 for a complex vector). */
-static int aeroel__branch(const aeroel_structure *st, const double *v, int ldv, int j, int cplx,
+static int aeroel__branch(aeroel_aeroelastic *ae, const double *v, int ldv, int j, int cplx,
                           aeroel_instability *res)
 {
-    aeroel_modes md;
+    const aeroel_structure *st = ae->st;
+    const aeroel_modes *md;
     double ur[3 * AEROEL_MAX_FUNCS], ui[3 * AEROEL_MAX_FUNCS], tot = 0.0, best = -1.0;
     int nd = st->ndof, i, k, s_;
-    if ((s_ = aeroel_modes_compute(st, &md)) != AEROEL_OK) return s_;
+    if ((s_ = aeroel__ae_modes(ae, &md)) != AEROEL_OK) return s_;
     for (i = 0; i < nd; i++) {          /* u = M q */
         double a = 0.0, b = 0.0;
         for (k = 0; k < nd; k++) {
@@ -8029,8 +8070,8 @@ static int aeroel__branch(const aeroel_structure *st, const double *v, int ldv, 
     for (k = 0; k < nd; k++) {          /* the modes are M-orthonormal */
         double cr = 0.0, ci = 0.0, e;
         for (i = 0; i < nd; i++) {
-            cr += md.shapes[(size_t)i * (size_t)nd + (size_t)k] * ur[i];
-            ci += md.shapes[(size_t)i * (size_t)nd + (size_t)k] * ui[i];
+            cr += md->shapes[(size_t)i * (size_t)nd + (size_t)k] * ur[i];
+            ci += md->shapes[(size_t)i * (size_t)nd + (size_t)k] * ui[i];
         }
         e = cr * cr + ci * ci;
         tot += e;
@@ -8038,7 +8079,6 @@ static int aeroel__branch(const aeroel_structure *st, const double *v, int ldv, 
     }
     res->branch_share = tot > 0.0 ? best / tot : 0.0;
     res->resolved = 2 * res->branch <= nd;
-    aeroel_modes_free(&md);
     return AEROEL_OK;
 }
 
@@ -8298,7 +8338,7 @@ static int aeroel__stability(aeroel_aeroelastic *ae, double density, double spee
     res->eig_re = wr[k];
     res->eig_im = fabs(wi[k]);
     aeroel__vec_shares(ae->st, V, ns, k, wi[k] != 0.0, res->share);
-    if ((s_ = aeroel__branch(ae->st, V, ns, k, wi[k] != 0.0, res)) != AEROEL_OK) goto done;
+    if ((s_ = aeroel__branch(ae, V, ns, k, wi[k] != 0.0, res)) != AEROEL_OK) goto done;
     if (wi[k] == 0.0) {
         res->type = AEROEL_DIVERGENCE;
         /* named by what drives it: the twist in the angle of attack
@@ -8448,7 +8488,7 @@ static void aeroel__column(int n, const double *V, int ldv, const double *wi, in
  * jump to an eigenvalue more than four times farther from the origin than
  * it has been. Greedy assignment by decreasing MAC. */
 typedef struct aeroel__vgw {
-    aeroel_modes md;
+    const aeroel_modes *md;     /* ae's */
     double *A, *V, *wr, *wi, *tr, *ti, *mac, *br, *bi, *zero, *pvr, *pvi;
     int *cand, *used, *assigned;
 } aeroel__vgw;
@@ -8466,7 +8506,7 @@ static int aeroel__vg_step(aeroel_aeroelastic *ae, aeroel_flow *f, double mach, 
     for (k = 0; k < nmodes; k++)
         for (j = 0; j < ncand; j++) {
             int c = w->cand[j];
-            double wk = w->md.omega[k], pr = first ? 0.0 : w->pvr[k], pi = first ? wk : w->pvi[k];
+            double wk = w->md->omega[k], pr = first ? 0.0 : w->pvr[k], pi = first ? wk : w->pvi[k];
             double reach = 4.0 * (hypot(pr, pi) + wk), lr = w->wr[c], li = w->wi[c];
             double *m = w->mac + (size_t)k * (size_t)ns + j;
             *m = -1e300;                        /* out of reach */
@@ -8476,7 +8516,7 @@ static int aeroel__vg_step(aeroel_aeroelastic *ae, aeroel_flow *f, double mach, 
             if (first) {
                 double phi[3 * AEROEL_MAX_FUNCS];
                 int i;
-                for (i = 0; i < nd; i++) phi[i] = w->md.shapes[(size_t)i * (size_t)nd + (size_t)k];
+                for (i = 0; i < nd; i++) phi[i] = w->md->shapes[(size_t)i * (size_t)nd + (size_t)k];
                 *m = aeroel__mac(nd, ae->st->M, phi, w->zero, w->br, w->bi);
             } else {
                 /* the state-vector correlation, less a quarter of the step
@@ -8534,7 +8574,7 @@ static int aeroel__vg_plain(const aeroel__vgw *w, int ns, int nmodes, const doub
 {
     int k;
     for (k = 0; k < nmodes; k++) {
-        double scale = hypot(pr0[k], pi0[k]) + w->md.omega[k];
+        double scale = hypot(pr0[k], pi0[k]) + w->md->omega[k];
         if (!(pr0[k] == pr0[k]) || !(w->pvr[k] == w->pvr[k])) continue;   /* ended */
         if (hypot(w->pvr[k] - pr0[k], w->pvi[k] - pi0[k]) > AEROEL__VG_MOVE * scale) return 0;
         if (aeroel__mac(ns, NULL, tr0 + (size_t)k * (size_t)ns, ti0 + (size_t)k * (size_t)ns,
@@ -8556,7 +8596,7 @@ static int aeroel__vg_track(aeroel_aeroelastic *ae, double density, double speed
     double mcur, *sv;
     int ns = ae->nstate, s_ = AEROEL_OK, u, k;
     const size_t nsv = 2 * (size_t)ns * (size_t)nmodes + 2 * (size_t)nmodes;
-    if ((s_ = aeroel_modes_compute(ae->st, &w.md)) != AEROEL_OK) return s_;
+    if ((s_ = aeroel__ae_modes(ae, &w.md)) != AEROEL_OK) return s_;
     w.A = (double *)aeroel__alloc(&ae->alloc, sizeof(double) * ((size_t)2 * (size_t)ns * (size_t)ns + 5 * (size_t)ns +
                                                     2 * (size_t)ns * (size_t)nmodes + (size_t)nmodes * (size_t)ns +
                                                     2 * (size_t)nmodes + nsv));
@@ -8564,7 +8604,6 @@ static int aeroel__vg_track(aeroel_aeroelastic *ae, double density, double speed
     if (!w.A || !w.cand) {
         if (w.A) aeroel__free(&ae->alloc, w.A);
         if (w.cand) aeroel__free(&ae->alloc, w.cand);
-        aeroel_modes_free(&w.md);
         return AEROEL_ERR_NOMEM;
     }
     w.used = w.cand + ns;
@@ -8616,7 +8655,6 @@ static int aeroel__vg_track(aeroel_aeroelastic *ae, double density, double speed
     }
     aeroel__free(&ae->alloc, w.A);
     aeroel__free(&ae->alloc, w.cand);
-    aeroel_modes_free(&w.md);
     return s_;
 }
 
@@ -8853,7 +8891,7 @@ typedef struct aeroel__ctrack {
     aeroel_aeroelastic *ae;
     aeroel_rational *rt;
     aeroel_flow f;
-    aeroel_modes md;
+    const aeroel_modes *md;     /* ae's */
     int nm, nd, nfac;
     double m, mprev, mprev2;        /* current and previous Mach numbers */
     double *lam, *lamp, *lamp2, *x, *nl, *nx, *Mx, sc[36];
@@ -8906,7 +8944,7 @@ static int aeroel__ctrack_step(aeroel__ctrack *c, double mb, int depth, int accu
             if (hypot(l[0] - c->nl[(size_t)(2 * j)], l[1] - c->nl[2 * j + 1]) <= 1e-6 * hypot(l[0], l[1])) ok = 0;
     }
     for (k = 0; k < nm && ok; k++) {      /* the scores of aeroel__vg_step */
-        double lr = c->lam[(size_t)(2 * k)], li = c->lam[2 * k + 1], scale = hypot(lr, li) + c->md.omega[k];
+        double lr = c->lam[(size_t)(2 * k)], li = c->lam[2 * k + 1], scale = hypot(lr, li) + c->md->omega[k];
         for (j = 0; j < nm; j++) {
             double *l = c->nl + (size_t)(2 * j);
             double q = aeroel__cmac(nd, c->ae->st->M, c->x + (size_t)2 * (size_t)nd * (size_t)k, c->nx + (size_t)2 * (size_t)nd * (size_t)j,
@@ -8919,7 +8957,7 @@ static int aeroel__ctrack_step(aeroel__ctrack *c, double mb, int depth, int accu
         double *l = c->nl + (size_t)(2 * k), lr = c->lam[(size_t)(2 * k)], li = c->lam[2 * k + 1];
         double pr = a0 * lr + a1 * c->lamp[(size_t)(2 * k)] + a2 * c->lamp2[(size_t)(2 * k)];
         double pi = a0 * li + a1 * c->lamp[2 * k + 1] + a2 * c->lamp2[2 * k + 1];
-        double step = hypot(pr - lr, pi - li), fl = 0.05 * (hypot(lr, li) + c->md.omega[k]);
+        double step = hypot(pr - lr, pi - li), fl = 0.05 * (hypot(lr, li) + c->md->omega[k]);
         if (!(hypot(l[0] - pr, l[1] - pi) <= (step > fl ? step : fl))) ok = 0;
         /* an oscillating branch does not land on the real axis in one step
            (TN-2121 wing 3's heavily damped B2, 241.6 - 181.8i at the onset,
@@ -8969,9 +9007,9 @@ static int aeroel__coal_rational(aeroel_aeroelastic *ae, aeroel_rational *rt, ae
     res->coalescence = 0;
     res->gap_start = res->gap_onset = INFINITY;
     if (!(m1 > m0)) return AEROEL_OK;
-    if ((s_ = aeroel_modes_compute(ae->st, &c.md)) != AEROEL_OK) return s_;
+    if ((s_ = aeroel__ae_modes(ae, &c.md)) != AEROEL_OK) return s_;
     mem = (double *)aeroel__alloc(&ae->alloc, sizeof(double) * (8 * (size_t)nm + 8 * (size_t)nd * (size_t)nm));
-    if (!mem) { aeroel_modes_free(&c.md); return AEROEL_ERR_NOMEM; }
+    if (!mem) return AEROEL_ERR_NOMEM;
     c.ae = ae; c.rt = rt; c.f = f; c.nm = nm; c.nd = nd; c.nfac = 0;
     c.lam = mem; c.lamp = c.lam + (size_t)(2 * nm); c.lamp2 = c.lamp + (size_t)(2 * nm); c.nl = c.lamp2 + (size_t)(2 * nm);
     c.x = c.nl + (size_t)(2 * nm); c.nx = c.x + (size_t)2 * (size_t)nd * (size_t)nm; c.Mx = c.nx + (size_t)2 * (size_t)nd * (size_t)nm;
@@ -8980,10 +9018,10 @@ static int aeroel__coal_rational(aeroel_aeroelastic *ae, aeroel_rational *rt, ae
     c.f.mach = mcur;
     if ((s_ = aeroel_rational_form(rt, ae, &c.f)) != AEROEL_OK) goto done;
     for (k = 0; k < nm && s_ == AEROEL_OK; k++) {
-        double *l = c.lam + (size_t)(2 * k), *x = c.x + (size_t)2 * (size_t)nd * (size_t)k, wk0 = c.md.omega[k];
+        double *l = c.lam + (size_t)(2 * k), *x = c.x + (size_t)2 * (size_t)nd * (size_t)k, wk0 = c.md->omega[k];
         aeroel_rational_info inf;
         l[0] = 0.0; l[1] = wk0;
-        for (i = 0; i < nd; i++) { x[(size_t)(2 * i)] = c.md.shapes[(size_t)i * (size_t)nd + (size_t)k]; x[2 * i + 1] = 0.0; }
+        for (i = 0; i < nd; i++) { x[(size_t)(2 * i)] = c.md->shapes[(size_t)i * (size_t)nd + (size_t)k]; x[2 * i + 1] = 0.0; }
         memcpy(c.nx, x, sizeof(double) * 2 * (size_t)nd);
         s_ = aeroel__rat_newton(rt, l, AEROEL__TRACK_RTOL, x, NULL, &inf, 0);
         c.nfac += inf.factorizations;
@@ -9020,7 +9058,6 @@ static int aeroel__coal_rational(aeroel_aeroelastic *ae, aeroel_rational *rt, ae
 done:
     res->nrational += c.nfac;
     aeroel__free(&ae->alloc, mem);
-    aeroel_modes_free(&c.md);
     return s_;
 }
 
@@ -9098,7 +9135,7 @@ static int aeroel__rat_result(aeroel_aeroelastic *ae, aeroel_rational *rt, aeroe
     res->eig_im = fabs(lu[1]);
     for (i = 0; i < nd; i++) { V[(size_t)(2 * i)] = xu[(size_t)(2 * i)]; V[2 * i + 1] = xu[2 * i + 1]; }
     aeroel__vec_shares(ae->st, V, 2, 0, cplx, res->share);
-    AEROEL__TRY(aeroel__branch(ae->st, V, 2, 0, cplx, res));
+    AEROEL__TRY(aeroel__branch(ae, V, 2, 0, cplx, res));
     if (!cplx) {
         double q[3 * AEROEL_MAX_FUNCS], fld[7], et = 0.0, eb = 0.0;
         double tl = tan(ae->wing.sweep_deg * AEROEL__PI / 180.0);
@@ -10193,7 +10230,7 @@ static int aeroel__flutter_pk(aeroel_aeroelastic *ae, double density, double spe
     enum { NB = 6 };
     aeroel_search sr;
     aeroel_flow f;
-    aeroel_modes md;
+    const aeroel_modes *md;
     aeroel__cx *mem, *xb, *xs, *work, pb[NB], ps[NB];
     double mprev, m, h, omega0[NB], kf;
     int nd, nb, s_, i, j, k, found = -1, dead[NB], deads[NB], lead[NB];
@@ -10220,21 +10257,20 @@ static int aeroel__flutter_pk(aeroel_aeroelastic *ae, double density, double spe
     AEROEL__TRY(aeroel__check_search(ae, &sr, density, speed_of_sound));
     f.density = density; f.speed_of_sound = speed_of_sound; f.mach = sr.mach_to;
     nd = ae->ndof;
-    if ((s_ = aeroel_modes_compute(ae->st, &md)) != AEROEL_OK) return s_;
+    if ((s_ = aeroel__ae_modes(ae, &md)) != AEROEL_OK) return s_;
     nb = nd < NB ? nd : NB;
     mem = (aeroel__cx *)aeroel__alloc(&ae->alloc, sizeof(aeroel__cx) * (2 * (size_t)NB * (size_t)nd + 2 * (size_t)nd * (size_t)nd + (size_t)nd));
-    if (!mem) { aeroel_modes_free(&md); return AEROEL_ERR_NOMEM; }
+    if (!mem) return AEROEL_ERR_NOMEM;
     xb = mem; xs = xb + (size_t)NB * (size_t)nd; work = xs + (size_t)NB * (size_t)nd;
     /* the branches start from the natural modes in vacuo */
     /* k per unit frequency at M 1: b / U_n */
     kf = ae->wing.semichord / (speed_of_sound * cos(ae->wing.sweep_deg * AEROEL__PI / 180.0));
     for (j = 0; j < NB; j++) dead[j] = deads[j] = 0;
     for (j = 0; j < nb; j++) {
-        omega0[j] = md.omega[j];
-        pb[j] = aeroel__cxv(0.0, md.omega[j]);
-        for (i = 0; i < nd; i++) xb[(size_t)j * (size_t)nd + (size_t)i] = aeroel__cxv(md.shapes[(size_t)i * (size_t)md.count + (size_t)j], 0.0);
+        omega0[j] = md->omega[j];
+        pb[j] = aeroel__cxv(0.0, md->omega[j]);
+        for (i = 0; i < nd; i++) xb[(size_t)j * (size_t)nd + (size_t)i] = aeroel__cxv(md->shapes[(size_t)i * (size_t)md->count + (size_t)j], 0.0);
     }
-    aeroel_modes_free(&md);
     /* the lead-in at mach_from, in density: from 1/64 of it (nearly in
        vacuo) up, doubling, so that each branch leaves its natural mode
        gently; in one leap a torsion branch of the Table 5 wing (131.9
@@ -10388,7 +10424,7 @@ static int aeroel__flutter_pk(aeroel_aeroelastic *ae, double density, double spe
         double v[2 * 3 * AEROEL_MAX_FUNCS];
         for (i = 0; i < nd; i++) { v[2 * (size_t)i] = xb[(size_t)found * (size_t)nd + (size_t)i].re; v[2 * (size_t)i + 1] = xb[(size_t)found * (size_t)nd + (size_t)i].im; }
         aeroel__vec_shares(ae->st, v, 2, 0, 1, res->share);
-        if ((s_ = aeroel__branch(ae->st, v, 2, 0, 1, res)) != AEROEL_OK) goto done;
+        if ((s_ = aeroel__branch(ae, v, 2, 0, 1, res)) != AEROEL_OK) goto done;
     }
     res->eig_re = pb[found].re;
     res->eig_im = fabs(pb[found].im);

@@ -234,6 +234,36 @@ void test_paper_trends(void)
     printf("   theta -20, sweep -20 (Fig. 17-18, the paper: divergence at M = 0.50): %s at M = %.4f\n",
            r.type == AEROEL_DIVERGENCE ? "divergence" : "flutter", r.mach);
     CHECK(r.type == AEROEL_DIVERGENCE, "theta = -20, sweep -20: divergence");
+    /* the object caches the structure's natural modes (for the branch and
+       the coalescence tracking): a structure rebuilt in place under it, at
+       another ply angle, must give what a new object gives, not the old
+       modes' branch numbers and gaps */
+    {
+        wing5 w;
+        aeroel_instability ra, rb, rf;
+        aeroel_material mat = {206.8e9, 5.17e9, 3.1e9, 3.1e9, 2.55e9, 0.25, 1528.0};
+        aeroel_box box;
+        double t2 = -15.0;
+        CHECK_STATUS(w5_open(&w, -75, -0.4, 0, AEROEL_AERO_COMPRESSIBLE, AEROEL_MACH_NORMAL, 12), AEROEL_OK);
+        CHECK_STATUS(aeroel_stability(&w.ae, FLOW(RHO, SOS), NULL, &ra), AEROEL_OK);
+        aeroel_structure_free(&w.st);
+        CHECK_STATUS(aeroel_box_layup(&box, 0.757, 0.1, 0.03, AEROEL_CAS, &mat, 1, &t2), AEROEL_OK);
+        CHECK_STATUS(aeroel_box_section(&box, NULL, &w.sec), AEROEL_OK);
+        CHECK_STATUS(aeroel_structure_init(&w.st, &w.sec, 14.0, 12), AEROEL_OK);
+        CHECK_STATUS(aeroel_stability(&w.ae, FLOW(RHO, SOS), NULL, &rb), AEROEL_OK);
+        w5_close(&w);
+        CHECK_STATUS(instab(t2, -0.4, 0, AEROEL_AERO_COMPRESSIBLE, &rf), AEROEL_OK);
+        printf("   modes cache: theta -75 branch %d gap %.3f; rebuilt at -15: branch %d gap %.3f "
+               "(new object: %d, %.3f)\n", ra.branch, ra.gap_onset, rb.branch, rb.gap_onset, rf.branch,
+               rf.gap_onset);
+        CHECK(rb.branch == rf.branch && rb.coalescence == rf.coalescence &&
+                  strcmp(rb.code, rf.code) == 0,
+              "structure rebuilt under the object: branch %d, code %s (new object: %d, %s)", rb.branch,
+              rb.code, rf.branch, rf.code);
+        /* the same arithmetic on the same matrices: equal to rounding */
+        CHECK_ABS(rb.gap_onset, rf.gap_onset, 1e-9 * rf.gap_onset, "rebuilt: the gap at the onset");
+        CHECK_ABS(rb.branch_share, rf.branch_share, 1e-12, "rebuilt: the branch share");
+    }
     /* the static route agrees with the eigenvalue route (compressible) */
     {
         wing5 w;

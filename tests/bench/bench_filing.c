@@ -37,9 +37,13 @@ int main(int argc, char **argv)
         aeroel_instability res;
         double t[64];
         if (cli_load(&cw, argv[i], -1) || cli_build(&cw, -1, &m)) return 1;
-        if (aeroel_aeroelastic_init(&ae, &m.st, &m.wing) != AEROEL_OK) return 1;
         for (r = 0; r < R; r++) {
-            double t0 = now();
+            double t0;
+            /* a new object each run, as for a one-off search: what an object
+               caches (today the natural modes) is paid once per run */
+            if (r > 0) aeroel_aeroelastic_free(&ae);
+            if (aeroel_aeroelastic_init(&ae, &m.st, &m.wing) != AEROEL_OK) return 1;
+            t0 = now();
 #ifdef AEROEL_BENCH_OLD_API
             int s = aeroel_stability(&ae, m.density, m.speed_of_sound, NULL, &res);
 #else
