@@ -9061,6 +9061,44 @@ done:
     return s_;
 }
 
+/* The eigenvalue mu of the real matrix T(0) nearest zero, of the formed T, by
+ * nit steps of inverse iteration from x (real, interleaved; out: its vector):
+ * T(0) is singular exactly where a real root of T crosses zero, so mu(M) = 0
+ * is the divergence condition, met without following the real root itself
+ * (a slow lag root near zero, with much the same static shape, can take its
+ * place). Declines (1) when the vector's MAC with xref is below 0.5 (Mx:
+ * 2 ndof scratch). */
+#define AEROEL__SWEEP_INVIT 4
+static int aeroel__rat_mu(aeroel_rational *rt, aeroel_aeroelastic *ae, double *x, const double *xref, double *Mx,
+                          int nit, double *mu, int *nfac)
+{
+    aeroel__ratp p;
+    int n = rt->ndof, it, i;
+    aeroel__rat_ptrs(rt, &p);
+    aeroel__rat_eval(rt, &p, 0.0, 0.0, p.LU, NULL);
+    aeroel__clu(n, p.LU, rt->piv);
+    (*nfac)++;
+    *mu = 0.0;
+    for (it = 0; it < nit; it++) {
+        double xy = 0.0, yy = 0.0, xx = 0.0;
+        for (i = 0; i < n; i++) { p.v1[(size_t)(2 * i)] = x[(size_t)(2 * i)]; p.v1[2 * i + 1] = 0.0; }
+        aeroel__clu_solve(n, p.LU, rt->piv, p.v1, 0);     /* y = T(0)^-1 x */
+        for (i = 0; i < n; i++) {
+            xy += x[(size_t)(2 * i)] * p.v1[(size_t)(2 * i)];
+            yy += p.v1[(size_t)(2 * i)] * p.v1[(size_t)(2 * i)];
+            xx += x[(size_t)(2 * i)] * x[(size_t)(2 * i)];
+        }
+        if (!(yy > 0.0) || !aeroel__finite(yy)) return 1;
+        *mu = xy / yy * (xx > 0.0 ? 1.0 : 0.0);            /* x = mu y for the eigenvector */
+        for (i = 0; i < n; i++) { x[(size_t)(2 * i)] = p.v1[(size_t)(2 * i)]; x[2 * i + 1] = 0.0; }
+        aeroel__cnormalise(n, x);
+        if (xx > 0.0) *mu /= xx;
+    }
+    if (!aeroel__finite(*mu)) return 1;
+    aeroel__rmatvec2(n, ae->st->M, x, Mx);
+    return aeroel__cmac(n, ae->st->M, xref, x, Mx) < 0.5 ? 1 : AEROEL_OK;
+}
+
 /* The crossing of one root (c->lu at c->mu, c->ll at c->ml, refined on T
  * already) by the Illinois variant of false position; 1 declines */
 typedef struct aeroel__cross {
@@ -9114,6 +9152,93 @@ static int aeroel__rat_cross(aeroel_aeroelastic *ae, aeroel_rational *rt, aeroel
     c->mach = c->ml + (c->mu - c->ml) * (0.0 - c->gl) / (c->gu - c->gl);
     if (!(c->mach >= c->ml && c->mach <= c->mu)) c->mach = c->mu;
     return AEROEL_OK;
+}
+
+/* A divergence crossing (c real: a real root through zero) on mu(M) of
+ * aeroel__rat_mu instead of Re lambda. T(0) is singular exactly where a real
+ * root crosses zero, and mu is smooth in M where the real root nearest the
+ * crossing root at the bracket's lower end can be a slow lag root of the
+ * same static shape (on the Table 5 wing Re lambda went -0.18, -0.22,
+ * -0.22, +0.20 over the bracket: 10 formations of T for the secant on it).
+ * T is formed at c->mu, c->xu its root's vector. The zero of mu by secant
+ * steps kept inside the bracket, bisecting where a step is not below half
+ * the one before last (Brent's safeguard), each point's vector from the
+ * nearer end's (MAC >= 0.5), until a step is below wtol / 10; then the real
+ * roots at that zero -+ 0.4 wtol by Newton from 0 (far enough from the zero
+ * that their signs are above Newton's tolerance): c->ll <= 0 < c->lu, c->xl,
+ * c->xu. 1: declines (mu of one sign at both ends, i.e. an even number of
+ * real crossings between them; a vector or root that is not the tracked
+ * one). */
+static int aeroel__rat_cross_div(aeroel_aeroelastic *ae, aeroel_rational *rt, aeroel_flow f, double wtol,
+                                 aeroel__cross *c, double *xt, double *Mx, aeroel_instability *res)
+{
+    aeroel_rational_info inf;
+    aeroel__ratp p;
+    double gl = 0.0, gu = 0.0, ml = c->ml, mu = c->mu, mp, gp, mq, gq, e1, e2, ms = 0.0, wref;
+    int nd = ae->ndof, it, nfac = 0, e, i, s_, done = 0;
+    size_t nv = 2 * (size_t)nd;
+    memcpy(xt, c->xu, sizeof(double) * nv);
+    s_ = aeroel__rat_mu(rt, ae, c->xu, xt, Mx, 2 * AEROEL__SWEEP_INVIT, &gu, &nfac);
+    if (s_ != AEROEL_OK) goto out;
+    f.mach = ml;
+    if ((s_ = aeroel_rational_form(rt, ae, &f)) != AEROEL_OK) goto out;
+    memcpy(c->xl, c->xu, sizeof(double) * nv);
+    s_ = aeroel__rat_mu(rt, ae, c->xl, c->xu, Mx, 2 * AEROEL__SWEEP_INVIT, &gl, &nfac);
+    if (s_ != AEROEL_OK) goto out;
+    s_ = 1;
+    if (!((gl < 0.0 && gu > 0.0) || (gl > 0.0 && gu < 0.0))) goto out;
+    mp = ml; gp = gl; mq = mu; gq = gu;     /* the last two points, q the latest */
+    e1 = e2 = mu - ml;                      /* the last two steps' lengths */
+    for (it = 0; it < 100; it++) {
+        double mt = mq - gq * (mq - mp) / (gq - gp), gt;
+        const double *xn;
+        if (!(mt > ml && mt < mu) || !(fabs(mt - mq) < 0.5 * e2)) mt = 0.5 * (ml + mu);
+        e2 = e1; e1 = fabs(mt - mq);
+        if (e1 <= 0.1 * wtol || mu - ml <= 0.1 * wtol) { ms = mt; done = 1; break; }
+        xn = mt - ml < mu - mt ? c->xl : c->xu;
+        memcpy(xt, xn, sizeof(double) * nv);
+        f.mach = mt;
+        if ((s_ = aeroel_rational_form(rt, ae, &f)) != AEROEL_OK) goto out;
+        if ((s_ = aeroel__rat_mu(rt, ae, xt, xn, Mx, AEROEL__SWEEP_INVIT, &gt, &nfac)) != AEROEL_OK) goto out;
+        if ((gt > 0.0) == (gu > 0.0)) { mu = mt; gu = gt; memcpy(c->xu, xt, sizeof(double) * nv); }
+        else { ml = mt; gl = gt; memcpy(c->xl, xt, sizeof(double) * nv); }
+        mp = mq; gp = gq; mq = mt; gq = gt;
+        if (gt == 0.0) { ms = mt; done = 1; break; }
+    }
+    s_ = 1;
+    if (!done) goto out;
+    /* the real roots either side of the zero */
+    ml = ms - 0.4 * wtol; mu = ms + 0.4 * wtol;
+    for (e = 0; e < 2; e++) {
+        double *x = e ? c->xu : c->xl, *l = e ? c->lu : c->ll, sc;
+        f.mach = e ? mu : ml;
+        if ((s_ = aeroel_rational_form(rt, ae, &f)) != AEROEL_OK) goto out;
+        memcpy(xt, x, sizeof(double) * nv);
+        l[0] = l[1] = 0.0;
+        memset(&inf, 0, sizeof inf);
+        s_ = aeroel__rat_newton(rt, l, 1e-10, x, NULL, &inf, 0);
+        nfac += inf.factorizations;
+        if (s_ == AEROEL_ERR_NOCONV) s_ = 1;
+        if (s_ != AEROEL_OK) goto out;
+        s_ = 1;
+        aeroel__rat_ptrs(rt, &p);
+        wref = 1e3 * p.nrm[2 * rt->maxpole + 2];    /* a structural frequency */
+        sc = 1e-8 * (hypot(l[0], l[1]) + wref);
+        if (!(fabs(l[1]) <= sc)) goto out;          /* real (round-off of the pole shift in Im) */
+        l[1] = 0.0;
+        for (i = 0; i < nd; i++) x[2 * i + 1] = 0.0;
+        if (e ? !(l[0] > 0.0) : !(l[0] <= 0.0)) goto out;
+        aeroel__rmatvec2(nd, ae->st->M, x, Mx);
+        if (aeroel__cmac(nd, ae->st->M, xt, x, Mx) < 0.5) goto out;
+    }
+    c->ml = ml; c->mu = mu;
+    c->gl = c->ll[0]; c->gu = c->lu[0];
+    c->mach = ml + (mu - ml) * (0.0 - c->gl) / (c->gu - c->gl);
+    if (!(c->mach >= ml && c->mach <= mu)) c->mach = mu;
+    s_ = AEROEL_OK;
+out:
+    res->nrational += nfac;
+    return s_;
 }
 
 /* The result of a crossing found on T at mach (mu: the unstable end of its
@@ -9231,6 +9356,10 @@ static int aeroel__boundary_rational(aeroel_aeroelastic *ae, aeroel_flow f, cons
             double used[3][2];
             int att, ok = 0;
             memcpy(x0, c->xu, sizeof(double) * 2 * (size_t)nd);
+            if (!c->cplx) {        /* a divergence: on mu of T(0); else as a flutter root */
+                if ((s_ = aeroel__rat_cross_div(ae, &rt, f, wtol, c, xt, Mx, res)) < 0) goto done;
+                ok = s_ == AEROEL_OK;
+            }
             for (att = 0; att < 3 && !ok; att++) {
                 double best = INFINITY;
                 int k, q;
@@ -9428,41 +9557,11 @@ static int aeroel__sweep_det_sign(aeroel__follow *w, int *nfac)
     return sg;
 }
 
-/* The eigenvalue mu of the real matrix T(0) nearest zero, of the formed T, by
- * inverse iteration from x (real, interleaved; out: its vector): T(0) is
- * singular exactly where a real root of T crosses zero, so mu(M) = 0 is the
- * divergence condition, met without following the real root itself (a
- * slow lag root near zero, with much the same static shape, can take its
- * place). Declines (1) when the vector's MAC with xref is below 0.5. */
-#define AEROEL__SWEEP_INVIT 4
+/* mu of T(0) of the sweep's formed T (aeroel__rat_mu) */
 static int aeroel__sweep_mu(aeroel__follow *w, aeroel_aeroelastic *ae, double *x, const double *xref, double *mu,
                             int *nfac)
 {
-    aeroel__ratp p;
-    int n = w->nd, it, i;
-    aeroel__rat_ptrs(&w->rt, &p);
-    aeroel__rat_eval(&w->rt, &p, 0.0, 0.0, p.LU, NULL);
-    aeroel__clu(n, p.LU, w->rt.piv);
-    (*nfac)++;
-    *mu = 0.0;
-    for (it = 0; it < AEROEL__SWEEP_INVIT; it++) {
-        double xy = 0.0, yy = 0.0, xx = 0.0;
-        for (i = 0; i < n; i++) { p.v1[(size_t)(2 * i)] = x[(size_t)(2 * i)]; p.v1[2 * i + 1] = 0.0; }
-        aeroel__clu_solve(n, p.LU, w->rt.piv, p.v1, 0);     /* y = T(0)^-1 x */
-        for (i = 0; i < n; i++) {
-            xy += x[(size_t)(2 * i)] * p.v1[(size_t)(2 * i)];
-            yy += p.v1[(size_t)(2 * i)] * p.v1[(size_t)(2 * i)];
-            xx += x[(size_t)(2 * i)] * x[(size_t)(2 * i)];
-        }
-        if (!(yy > 0.0) || !aeroel__finite(yy)) return 1;
-        *mu = xy / yy * (xx > 0.0 ? 1.0 : 0.0);            /* x = mu y for the eigenvector */
-        for (i = 0; i < n; i++) { x[(size_t)(2 * i)] = p.v1[(size_t)(2 * i)]; x[2 * i + 1] = 0.0; }
-        aeroel__cnormalise(n, x);
-        if (xx > 0.0) *mu /= xx;
-    }
-    if (!aeroel__finite(*mu)) return 1;
-    aeroel__rmatvec2(n, ae->st->M, x, w->Mx);
-    return aeroel__cmac(n, ae->st->M, xref, x, w->Mx) < 0.5 ? 1 : AEROEL_OK;
+    return aeroel__rat_mu(&w->rt, ae, x, xref, w->Mx, AEROEL__SWEEP_INVIT, mu, nfac);
 }
 
 /* The followed root at the formed T: flutter, the complex root by Newton
