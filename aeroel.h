@@ -4658,7 +4658,7 @@ AEROEL_DEF int aeroel_rational_init(aeroel_rational *rt, const aeroel_aeroelasti
     if (ae->varying) P *= (size_t)ae->nleg;     /* a pole per term and lag shape */
     if (n < 1 || ae->nstate < 2 * ae->ndof) return AEROEL_ERR_SIZE;
     nd_ = 2 * n2 + 2 * P + 4 * n2 * P + 2 * n2 * P + n2 + 2 * P + 3 + ns * ns + 6 * n2 + 12 * n +
-          2 * AEROEL__OUTER_K * n;
+          2 * (size_t)AEROEL__OUTER_K * n;
     rt->mem = (double *)aeroel__alloc(&rt->alloc, sizeof(double) * nd_ + sizeof(int) * n);
     if (!rt->mem) return AEROEL_ERR_NOMEM;
     memset(rt->mem, 0, sizeof(double) * nd_);
