@@ -4323,6 +4323,20 @@ AEROEL_DEF int aeroel_strip_response(const aeroel_wing *wing, double length,
 }
 
 /* Solve M X = R for the nd x nc matrix R in place, M = L L^T already factored. */
+/* r -= l s, four entries a step with the loads before the stores: r and s are
+ * rows of one array, and so written the loop vectorises without an alias
+ * check (the same operation per entry) */
+static void aeroel__row_axpy(int n, double l, const double *s, double *r)
+{
+    int j;
+    for (j = 0; j + 4 <= n; j += 4) {
+        double s0 = s[j], s1 = s[j + 1], s2 = s[j + 2], s3 = s[j + 3];
+        double r0 = r[j], r1 = r[j + 1], r2 = r[j + 2], r3 = r[j + 3];
+        r[j] = r0 - l * s0; r[j + 1] = r1 - l * s1; r[j + 2] = r2 - l * s2; r[j + 3] = r3 - l * s3;
+    }
+    for (; j < n; j++) r[j] -= l * s[j];
+}
+
 static void aeroel__chol_solve(int nd, const double *L, double *R, int nc, int ldr)
 {
     int i, j, k;
@@ -4330,9 +4344,7 @@ static void aeroel__chol_solve(int nd, const double *L, double *R, int nc, int l
         double *ri = R + (size_t)i * (size_t)ldr, lii = L[(size_t)i * (size_t)nd + (size_t)i];
         for (k = 0; k < i; k++) {
             double lik = L[(size_t)i * (size_t)nd + (size_t)k];
-            const double *rk = R + (size_t)k * (size_t)ldr;
-            if (lik != 0.0)
-                for (j = 0; j < nc; j++) ri[j] -= lik * rk[j];
+            if (lik != 0.0) aeroel__row_axpy(nc, lik, R + (size_t)k * (size_t)ldr, ri);
         }
         for (j = 0; j < nc; j++) ri[j] /= lii;
     }
@@ -4340,9 +4352,7 @@ static void aeroel__chol_solve(int nd, const double *L, double *R, int nc, int l
         double *ri = R + (size_t)i * (size_t)ldr, lii = L[(size_t)i * (size_t)nd + (size_t)i];
         for (k = i + 1; k < nd; k++) {
             double lki = L[(size_t)k * (size_t)nd + (size_t)i];
-            const double *rk = R + (size_t)k * (size_t)ldr;
-            if (lki != 0.0)
-                for (j = 0; j < nc; j++) ri[j] -= lki * rk[j];
+            if (lki != 0.0) aeroel__row_axpy(nc, lki, R + (size_t)k * (size_t)ldr, ri);
         }
         for (j = 0; j < nc; j++) ri[j] /= lii;
     }
