@@ -5553,6 +5553,51 @@ __attribute__((target("avx2"))) static void aeroel__gemm_tile_avx2(int kb, const
 }
 #endif
 
+#if AEROEL__AVX2
+/* C(4 x 8) += alpha A B from a 4-row strip of packed A (ap) and two 4-column
+ * strips of packed B (bp0: columns 0..3, bp1: 4..7): per entry the sum and
+ * the update of aeroel__gemm_tile_body (0 + a_0 b_0 + a_1 b_1 + ..., then
+ * c + alpha sum), so the same bits; written in natural order for the AVX2
+ * copy (one broadcast and two 4-lane products a row and step, eight
+ * independent sums: the 4 x 4 tile's four chains of additions were latency
+ * bound, and its SSE2 operand order cost permutations in 4 lanes) */
+__attribute__((target("avx2"))) static void aeroel__gemm_tile48_avx2(int kb, const double *ap, const double *bp0,
+                                                                    const double *bp1, double *c, int ldc,
+                                                                    double alpha)
+{
+    double c00 = 0, c01 = 0, c02 = 0, c03 = 0, c04 = 0, c05 = 0, c06 = 0, c07 = 0;
+    double c10 = 0, c11 = 0, c12 = 0, c13 = 0, c14 = 0, c15 = 0, c16 = 0, c17 = 0;
+    double c20 = 0, c21 = 0, c22 = 0, c23 = 0, c24 = 0, c25 = 0, c26 = 0, c27 = 0;
+    double c30 = 0, c31 = 0, c32 = 0, c33 = 0, c34 = 0, c35 = 0, c36 = 0, c37 = 0;
+    double *t = c;
+    int p;
+    for (p = 0; p < kb; p++) {
+        const double *b = bp0 + (size_t)(4 * p), *e = bp1 + (size_t)(4 * p), *a = ap + (size_t)(8 * p);
+        double b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3], e0 = e[0], e1 = e[1], e2 = e[2], e3 = e[3];
+        double a0 = a[0], a1 = a[2], a2 = a[4], a3 = a[6];   /* packed twice each */
+        c00 += a0 * b0; c01 += a0 * b1; c02 += a0 * b2; c03 += a0 * b3;
+        c04 += a0 * e0; c05 += a0 * e1; c06 += a0 * e2; c07 += a0 * e3;
+        c10 += a1 * b0; c11 += a1 * b1; c12 += a1 * b2; c13 += a1 * b3;
+        c14 += a1 * e0; c15 += a1 * e1; c16 += a1 * e2; c17 += a1 * e3;
+        c20 += a2 * b0; c21 += a2 * b1; c22 += a2 * b2; c23 += a2 * b3;
+        c24 += a2 * e0; c25 += a2 * e1; c26 += a2 * e2; c27 += a2 * e3;
+        c30 += a3 * b0; c31 += a3 * b1; c32 += a3 * b2; c33 += a3 * b3;
+        c34 += a3 * e0; c35 += a3 * e1; c36 += a3 * e2; c37 += a3 * e3;
+    }
+    t[0] += alpha * c00; t[1] += alpha * c01; t[2] += alpha * c02; t[3] += alpha * c03;
+    t[4] += alpha * c04; t[5] += alpha * c05; t[6] += alpha * c06; t[7] += alpha * c07;
+    t += ldc;
+    t[0] += alpha * c10; t[1] += alpha * c11; t[2] += alpha * c12; t[3] += alpha * c13;
+    t[4] += alpha * c14; t[5] += alpha * c15; t[6] += alpha * c16; t[7] += alpha * c17;
+    t += ldc;
+    t[0] += alpha * c20; t[1] += alpha * c21; t[2] += alpha * c22; t[3] += alpha * c23;
+    t[4] += alpha * c24; t[5] += alpha * c25; t[6] += alpha * c26; t[7] += alpha * c27;
+    t += ldc;
+    t[0] += alpha * c30; t[1] += alpha * c31; t[2] += alpha * c32; t[3] += alpha * c33;
+    t[4] += alpha * c34; t[5] += alpha * c35; t[6] += alpha * c36; t[7] += alpha * c37;
+}
+#endif
+
 /* 1 where aeroel__gemm runs the AVX2 tile */
 static int aeroel__gemm_avx2(void)
 {
@@ -5599,6 +5644,11 @@ static void aeroel__gemm_k(int kern, int m, int n, int k, double alpha, const do
                         int tm = mb - i < 4 ? mb - i : 4, tn = nb - j < 4 ? nb - j : 4;
 #if AEROEL__AVX2
                         if (kern) {
+                            if (tm == 4 && j + 8 <= nb) {
+                                aeroel__gemm_tile48_avx2(kb, pa, pb, pb + 4 * (size_t)kb, pc, ldc, alpha);
+                                j += 4;
+                                continue;
+                            }
                             if (tm == 4 && tn == 4)
                                 aeroel__gemm_tile_avx2(kb, pa, pb, pc, ldc, 4, 4, alpha);
                             else
@@ -5622,29 +5672,116 @@ static void aeroel__gemm(int m, int n, int k, double alpha, const double *a, int
     aeroel__gemm_k(aeroel__gemm_avx2(), m, n, k, alpha, a, ars, acs, b, brs, bcs, c, ldc, pack);
 }
 
+/* y[r incy] = A(r, :) . x for rows r = 0..nr-1 of the row-major a (m
+ * columns, leading dimension lda), four rows at a time: each row's sum is
+ * aeroel__dot's (four partial sums, lanes i mod 4, the tail into lane 0,
+ * added as (s0 + s2) + (s1 + s3)), whichever rows it is grouped with.
+ * Compiled, like the gemm tile, once as it stands and once for AVX2 (one
+ * 4-lane vector a row instead of two of SSE2's; the same operations in the
+ * same order, so the same bits). acc: 16 doubles the caller owns (see
+ * aeroel__dot2v). */
+AEROEL__TILE_BODY void aeroel__gemv_body(int nr, int m, const double *a, int lda, const double *x, double *y,
+                                         int incy, double *acc)
+{
+    int r, i;
+    for (r = 0; r + 3 < nr; r += 4) {
+        const double *a0 = a + (size_t)r * (size_t)lda, *a1 = a0 + lda, *a2 = a1 + lda, *a3 = a2 + lda;
+        double p0 = 0, p1 = 0, p2 = 0, p3 = 0, q0 = 0, q1 = 0, q2 = 0, q3 = 0;
+        double u0 = 0, u1 = 0, u2 = 0, u3 = 0, w0 = 0, w1 = 0, w2 = 0, w3 = 0;
+        for (i = 0; i + 3 < m; i += 4) {
+            double x0 = x[i], x1 = x[i + 1], x2 = x[i + 2], x3 = x[i + 3];
+            p0 += a0[i] * x0; p1 += a0[i + 1] * x1; p2 += a0[i + 2] * x2; p3 += a0[i + 3] * x3;
+            q0 += a1[i] * x0; q1 += a1[i + 1] * x1; q2 += a1[i + 2] * x2; q3 += a1[i + 3] * x3;
+            u0 += a2[i] * x0; u1 += a2[i + 1] * x1; u2 += a2[i + 2] * x2; u3 += a2[i + 3] * x3;
+            w0 += a3[i] * x0; w1 += a3[i + 1] * x1; w2 += a3[i + 2] * x2; w3 += a3[i + 3] * x3;
+        }
+        acc[0] = p0; acc[1] = p1; acc[2] = p2; acc[3] = p3;
+        acc[4] = q0; acc[5] = q1; acc[6] = q2; acc[7] = q3;
+        acc[8] = u0; acc[9] = u1; acc[10] = u2; acc[11] = u3;
+        acc[12] = w0; acc[13] = w1; acc[14] = w2; acc[15] = w3;
+        for (; i < m; i++) {
+            double xi = x[i];
+            acc[0] += a0[i] * xi; acc[4] += a1[i] * xi; acc[8] += a2[i] * xi; acc[12] += a3[i] * xi;
+        }
+        y[(size_t)r * (size_t)incy] = (acc[0] + acc[2]) + (acc[1] + acc[3]);
+        y[(size_t)(r + 1) * (size_t)incy] = (acc[4] + acc[6]) + (acc[5] + acc[7]);
+        y[(size_t)(r + 2) * (size_t)incy] = (acc[8] + acc[10]) + (acc[9] + acc[11]);
+        y[(size_t)(r + 3) * (size_t)incy] = (acc[12] + acc[14]) + (acc[13] + acc[15]);
+    }
+    for (; r < nr; r++) {
+        const double *a0 = a + (size_t)r * (size_t)lda;
+        double p0 = 0, p1 = 0, p2 = 0, p3 = 0;
+        for (i = 0; i + 3 < m; i += 4) {
+            p0 += a0[i] * x[i]; p1 += a0[i + 1] * x[i + 1]; p2 += a0[i + 2] * x[i + 2]; p3 += a0[i + 3] * x[i + 3];
+        }
+        acc[0] = p0; acc[1] = p1; acc[2] = p2; acc[3] = p3;
+        for (; i < m; i++) acc[0] += a0[i] * x[i];
+        y[(size_t)r * (size_t)incy] = (acc[0] + acc[2]) + (acc[1] + acc[3]);
+    }
+}
+
+static void aeroel__gemv_port(int nr, int m, const double *a, int lda, const double *x, double *y, int incy,
+                              double *acc)
+{
+    aeroel__gemv_body(nr, m, a, lda, x, y, incy, acc);
+}
+
+#if AEROEL__AVX2
+__attribute__((target("avx2"))) static void aeroel__gemv_avx2(int nr, int m, const double *a, int lda,
+                                                             const double *x, double *y, int incy,
+                                                             double *acc)
+{
+    aeroel__gemv_body(nr, m, a, lda, x, y, incy, acc);
+}
+#endif
+
+/* aeroel__gemv_body with the copy chosen by kern (as aeroel__gemm_k) */
+static void aeroel__gemv(int kern, int nr, int m, const double *a, int lda, const double *x, double *y,
+                         int incy, double *acc)
+{
+#if AEROEL__AVX2
+    if (kern) {
+        aeroel__gemv_avx2(nr, m, a, lda, x, y, incy, acc);
+        return;
+    }
+#endif
+    (void)kern;
+    aeroel__gemv_port(nr, m, a, lda, x, y, incy, acc);
+}
+
 /* Householder reflector [GVL Alg. 5.1.1, LAPACK normalisation v(0) = 1]:
  * finds tau and v with (I - tau [1; v][1; v]^T) [alpha; x] = [beta; 0].
  * x (m entries, stride inc) is overwritten by v and *alpha by beta; returns
- * tau (0 when x is already zero). The norm is scaled against overflow and
- * v = x / (alpha - beta) is formed by division (|x_i| <= |alpha - beta|, so
- * it cannot overflow). */
+ * tau (0 when x is already zero). The norm is summed unscaled when the
+ * largest entry lies within 1e-140 .. 1e140 (squares can then neither
+ * overflow nor underflow to a sum that matters, as in the balancing), else
+ * scaled by it; v = x / (alpha - beta) is formed by division (|x_i| <=
+ * |alpha - beta|, so it cannot overflow). The unscaled sum skips m + 1
+ * divisions and a pass: the QR sweeps find ~10^4 3-entry reflectors per
+ * solve at n = 234, where this function was 15 % of the QR. */
 static double aeroel__house(int m, double *alpha, double *x, int inc)
 {
-    double xmax = 0.0, scl, sum, beta, d, t;
+    double xmax = 0.0, scl, sum = 0.0, beta, d, t;
     int i;
     for (i = 0; i < m; i++) {
-        t = fabs(x[(size_t)i * (size_t)inc]);
+        t = x[(size_t)i * (size_t)inc];
+        sum += t * t;
+        t = fabs(t);
         if (t > xmax) xmax = t;
     }
     if (xmax == 0.0) return 0.0;
     scl = fabs(*alpha) > xmax ? fabs(*alpha) : xmax;
-    t = *alpha / scl;
-    sum = t * t;
-    for (i = 0; i < m; i++) {
-        t = x[(size_t)i * (size_t)inc] / scl;
-        sum += t * t;
+    if (scl >= 1e-140 && scl <= 1e140) {
+        beta = sqrt(*alpha * *alpha + sum);
+    } else {
+        t = *alpha / scl;
+        sum = t * t;
+        for (i = 0; i < m; i++) {
+            t = x[(size_t)i * (size_t)inc] / scl;
+            sum += t * t;
+        }
+        beta = scl * sqrt(sum);
     }
-    beta = scl * sqrt(sum);
     if (*alpha >= 0.0) beta = -beta;
     d = *alpha - beta;
     for (i = 0; i < m; i++) x[(size_t)i * (size_t)inc] /= d;
@@ -5667,6 +5804,35 @@ static void aeroel__swap_rc(int n, double *a, int lda, int i, int m)
         double *r = a + (size_t)k * (size_t)lda;
         t = r[i]; r[i] = r[m]; r[m] = t;
     }
+}
+
+/* The sum of squares (ss != NULL) and the largest modulus, raised into
+ * *mx, of the m entries x[i inc], in four partial sums and maxima (lanes
+ * i mod 4, the tail into lane 0; ss = (s0 + s2) + (s1 + s3)): four
+ * independent chains of additions instead of one */
+static void aeroel__sumsq_max(int m, const double *x, int inc, double *ss, double *mx)
+{
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0, m0 = *mx, m1 = 0.0, m2 = 0.0, m3 = 0.0;
+    const size_t st = (size_t)inc;
+    int i;
+    for (i = 0; i + 3 < m; i += 4) {
+        double t0 = x[(size_t)i * st], t1 = x[(size_t)(i + 1) * st];
+        double t2 = x[(size_t)(i + 2) * st], t3 = x[(size_t)(i + 3) * st];
+        s0 += t0 * t0; s1 += t1 * t1; s2 += t2 * t2; s3 += t3 * t3;
+        t0 = fabs(t0); t1 = fabs(t1); t2 = fabs(t2); t3 = fabs(t3);
+        m0 = t0 > m0 ? t0 : m0; m1 = t1 > m1 ? t1 : m1;
+        m2 = t2 > m2 ? t2 : m2; m3 = t3 > m3 ? t3 : m3;
+    }
+    for (; i < m; i++) {
+        double t = x[(size_t)i * st];
+        s0 += t * t;
+        t = fabs(t);
+        m0 = t > m0 ? t : m0;
+    }
+    if (m1 > m0) m0 = m1;
+    if (m3 > m2) m2 = m3;
+    *mx = m2 > m0 ? m2 : m0;
+    if (ss) *ss = (s0 + s2) + (s1 + s3);
 }
 
 /* Balances a in place (Parlett & Reinsch; scaling = 0: permutations only). On return a(lo:hi, lo:hi) is the
@@ -5731,27 +5897,13 @@ static void aeroel__balance(int n, double *a, int lda, int *plo, int *phi,
                1e125 can neither overflow nor underflow to a sum that
                matters, else (rare) the sums are redone scaled by the
                largest entry. (The scaled sums with a division by entry
-               were 45 % of the balancing, 1.1 ms at n = 234.) */
-            for (k = 0; k < lo; k++) {
-                t = fabs(a[(size_t)k * (size_t)lda + (size_t)i]);
-                if (t > ca) ca = t;
-            }
-            for (; k <= hi; k++) {
-                t = a[(size_t)k * (size_t)lda + (size_t)i];
-                c += t * t;
-                t = fabs(t);
-                if (t > ca) ca = t;
-            }
-            for (k = lo; k <= hi; k++) {
-                t = row[k];
-                r += t * t;
-                t = fabs(t);
-                if (t > ra) ra = t;
-            }
-            for (; k < n; k++) {
-                t = fabs(row[k]);
-                if (t > ra) ra = t;
-            }
+               were 45 % of the balancing, 1.1 ms at n = 234; summed in
+               one chain each, 0.47 ms, bound by the latency of the
+               additions, against 0.2 ms in four.) */
+            aeroel__sumsq_max(lo, a + i, lda, NULL, &ca);
+            aeroel__sumsq_max(hi - lo + 1, a + (size_t)lo * (size_t)lda + i, lda, &c, &ca);
+            aeroel__sumsq_max(hi - lo + 1, row + lo, 1, &r, &ra);
+            aeroel__sumsq_max(n - 1 - hi, row + hi + 1, 1, NULL, &ra);
             if (ca > 1e125 || (ca > 0.0 && c < 1e-250)) {
                 double ic = 1.0 / ca;
                 for (c = 0.0, k = lo; k <= hi; k++) { t = a[(size_t)k * (size_t)lda + (size_t)i] * ic; c += t * t; }
@@ -5849,6 +6001,40 @@ static void aeroel__hessenberg_unblocked(int n, double *a, int lda, int lo, int 
     }
 }
 
+/* The panel's short sums (kk <= AEROEL__HESS_NB terms) s_r = sum_{i < kk}
+ * y[r ldy + i] w[i], added in order i = 0, 1, ..., for rows r < nr, four
+ * rows at a time (four independent chains of additions; one row's sum was
+ * latency bound); sub = 0: b[r incb] = s_r, else b[r incb] -= s_r. b may
+ * be an entry of row r of y: each row's sum is complete before its store. */
+static void aeroel__panel_dots(int nr, int kk, const double *y, int ldy, const double *w, double *b, int incb,
+                               int sub)
+{
+    const size_t ly = (size_t)ldy, lb = (size_t)incb;
+    int r, i;
+    for (r = 0; r + 3 < nr; r += 4) {
+        const double *y0 = y + (size_t)r * ly, *y1 = y0 + ly, *y2 = y1 + ly, *y3 = y2 + ly;
+        double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0, *b0 = b + (size_t)r * lb;
+        for (i = 0; i < kk; i++) {
+            double wi = w[i];
+            s0 += y0[i] * wi;
+            s1 += y1[i] * wi;
+            s2 += y2[i] * wi;
+            s3 += y3[i] * wi;
+        }
+        if (sub) {
+            b0[0] -= s0; b0[lb] -= s1; b0[2 * lb] -= s2; b0[3 * lb] -= s3;
+        } else {
+            b0[0] = s0; b0[lb] = s1; b0[2 * lb] = s2; b0[3 * lb] = s3;
+        }
+    }
+    for (; r < nr; r++) {
+        const double *y0 = y + (size_t)r * ly;
+        double s0 = 0.0;
+        for (i = 0; i < kk; i++) s0 += y0[i] * w[i];
+        if (sub) b[(size_t)r * lb] -= s0; else b[(size_t)r * lb] = s0;
+    }
+}
+
 /* Blocked Hessenberg reduction after LAPACK's dgehrd/dlahr2 design
  * (G. Quintana-Orti and R. van de Geijn, "Improving the performance of
  * reduction to Hessenberg form", ACM TOMS 32, 2006): the reflectors of a
@@ -5875,7 +6061,7 @@ static void aeroel__hessenberg(int n, double *a, int lda, int lo, int hi,
     const int nb = AEROEL__HESS_NB;
     double *Y = work + 2 * (size_t)n, *Vt = Y + (size_t)nb * (size_t)n, *W = Vt + (size_t)nb * (size_t)n;
     double *T = W + (size_t)nb * (size_t)n, *bc = T + (size_t)(nb * nb), *pack = bc + n;
-    int k = lo, r0 = full ? 0 : lo, c1 = full ? n : hi + 1, i, j, l, r;
+    int k = lo, r0 = full ? 0 : lo, c1 = full ? n : hi + 1, i, j, l, r, kern = aeroel__gemm_avx2();
 #define AEROEL__A(i, j) a[(size_t)(i) * (size_t)lda + (size_t)(j)]
     for (; hi - k - 1 > AEROEL__HESS_NX; k += nb) {
         int ib = nb < hi - 1 - k ? nb : hi - 1 - k, m = hi - k, nc;
@@ -5886,12 +6072,8 @@ static void aeroel__hessenberg(int n, double *a, int lda, int lo, int hi,
             if (j > 0) {
                 double *wv = W;   /* j entries */
                 /* from the right: b -= Y(k+1:hi, 0:j-1) V(c, 0:j-1)^T */
-                for (r = 0; r < m; r++) {
-                    const double *y = Y + (size_t)(k + 1 + r) * (size_t)nb;
-                    double sum = 0.0;
-                    for (i = 0; i < j; i++) sum += y[i] * Vt[(size_t)i * (size_t)m + (size_t)j - 1];
-                    bc[r] -= sum;
-                }
+                for (i = 0; i < j; i++) wv[i] = Vt[(size_t)i * (size_t)m + (size_t)j - 1];
+                aeroel__panel_dots(m, j, Y + (size_t)(k + 1) * (size_t)nb, nb, wv, bc, 1, 1);
                 /* from the left: b -= V T^T V^T b */
                 for (i = 0; i < j; i++)
                     wv[i] = aeroel__dot(m - i, Vt + (size_t)i * (size_t)m + i, bc + i);
@@ -5914,19 +6096,11 @@ static void aeroel__hessenberg(int n, double *a, int lda, int lo, int hi,
             for (r = j + 1; r < m; r++) AEROEL__A(k + 1 + r, c) = full ? bc[r] : 0.0;
             /* Y(k+1:hi, j) = t (A(k+1:hi, c+1:hi) v - Y(k+1:hi, 0:j-1) V^T v) with
              * the trailing columns not yet updated, as Y = A V T needs */
-            for (r = k + 1; r + 1 <= hi; r += 2) {
-                double *acc = pack;   /* free between the products */
-                aeroel__dot2v(hi - c, &AEROEL__A(r, c + 1), &AEROEL__A(r + 1, c + 1), vj + j, acc);
-                Y[(size_t)r * (size_t)nb + (size_t)j] = acc[0] + acc[1];
-                Y[(size_t)(r + 1) * (size_t)nb + (size_t)j] = acc[2] + acc[3];
-            }
-            if (r <= hi) Y[(size_t)r * (size_t)nb + (size_t)j] = aeroel__dot(hi - c, &AEROEL__A(r, c + 1), vj + j);
+            aeroel__gemv(kern, m, hi - c, &AEROEL__A(k + 1, c + 1), lda, vj + j, Y + (size_t)(k + 1) * (size_t)nb + j, nb,
+                         pack);   /* pack: free between the products */
             for (i = 0; i < j; i++) W[i] = aeroel__dot(m - j, Vt + (size_t)i * (size_t)m + j, vj + j);
-            for (r = k + 1; r <= hi; r++) {
-                double *y = Y + (size_t)r * (size_t)nb, sum = 0.0;
-                for (i = 0; i < j; i++) sum += y[i] * W[i];
-                y[j] = t * (y[j] - sum);
-            }
+            aeroel__panel_dots(m, j, Y + (size_t)(k + 1) * (size_t)nb, nb, W, Y + (size_t)(k + 1) * (size_t)nb + j, nb, 1);
+            for (r = k + 1; r <= hi; r++) Y[(size_t)r * (size_t)nb + (size_t)j] *= t;
             /* T(0:j-1, j) = -t T(0:j-1, 0:j-1) V^T v, T(j, j) = t */
             for (i = 0; i < j; i++) {
                 double sum = 0.0;
@@ -5941,26 +6115,18 @@ static void aeroel__hessenberg(int n, double *a, int lda, int lo, int hi,
             for (j = 0; j < ib; j++) Y[(size_t)r * (size_t)nb + (size_t)j] = 0.0;
         aeroel__gemm(k - r0 + 1, ib, m, 1.0, &AEROEL__A(r0, k + 1), lda, 1, Vt, 1, m,
                      Y + (size_t)r0 * (size_t)nb, nb, pack);
-        for (r = r0; r <= k; r++) {
-            double *y = Y + (size_t)r * (size_t)nb;
-            for (j = ib - 1; j >= 0; j--) {
-                double sum = 0.0;
-                for (l = 0; l <= j; l++) sum += y[l] * T[l * nb + j];
-                y[j] = sum;
-            }
+        for (j = ib - 1; j >= 0; j--) {   /* Y(r0:k, :) <- Y T, column j from the old 0..j */
+            for (l = 0; l <= j; l++) W[l] = T[l * nb + j];
+            aeroel__panel_dots(k - r0 + 1, j + 1, Y + (size_t)r0 * (size_t)nb, nb, W, Y + (size_t)r0 * (size_t)nb + j, nb, 0);
         }
         /* from the right: A(r0:hi, k+ib:hi) -= Y V(ib-1:m-1, :)^T, and the
          * panel's columns k+1..k+ib-1 above row k+1 (V unit lower
          * triangular there) */
         aeroel__gemm(hi - r0 + 1, hi - k - ib + 1, ib, -1.0, Y + (size_t)r0 * (size_t)nb, nb, 1,
                      Vt + ib - 1, m, 1, &AEROEL__A(r0, k + ib), lda, pack);
-        for (r = r0; r <= k; r++) {
-            const double *y = Y + (size_t)r * (size_t)nb;
-            for (j = 0; j + 1 < ib; j++) {   /* column k+1+j, V row j */
-                double sum = 0.0;
-                for (i = 0; i <= j; i++) sum += y[i] * Vt[(size_t)i * (size_t)m + (size_t)j];
-                AEROEL__A(r, k + 1 + j) -= sum;
-            }
+        for (j = 0; j + 1 < ib; j++) {   /* column k+1+j, V row j */
+            for (i = 0; i <= j; i++) W[i] = Vt[(size_t)i * (size_t)m + (size_t)j];
+            aeroel__panel_dots(k - r0 + 1, j + 1, Y + (size_t)r0 * (size_t)nb, nb, W, &AEROEL__A(r0, k + 1 + j), lda, 1);
         }
         /* from the left: A(k+1:hi, k+ib:c1-1) -= V T^T (V^T A) */
         nc = c1 - (k + ib);
@@ -6151,21 +6317,26 @@ static void aeroel__std2x2(double *pa, double *pb, double *pc, double *pd,
 /* -------------------------------------------------------------------------- */
 /* The QR sweep's left updates of three (two) consecutive rows r0, r1, r2
  * over columns j0..j1 by the reflector I - t [1 v2 v3]^T [1 v2 v3], with
- * t (t1, t2, t3) = t1 (1, v2, v3); used on H and on the rows of Z^T. Two
- * columns per step, loads before stores (see the kernels above). */
-static void aeroel__refl3_rows(double *r0, double *r1, double *r2, int j0, int j1, double v2,
-                               double v3, double t1, double t2, double t3)
+ * t (t1, t2, t3) = t1 (1, v2, v3); used on H and on the rows of Z^T. Four
+ * columns per step, loads before stores (see the kernels above): two SSE2
+ * vectors or one AVX2 vector a row; the AVX2 copies (aeroel__refl3_rows_k,
+ * aeroel__refl_seq_left) perform the same operations in the same order,
+ * hence give the same bits. */
+AEROEL__TILE_BODY void aeroel__refl3_body(double *r0, double *r1, double *r2, int j0, int j1, double v2,
+                                          double v3, double t1, double t2, double t3)
 {
     int j;
-    for (j = j0; j < j1; j += 2) {
-        double a0 = r0[j], a1 = r0[j + 1], b0 = r1[j], b1 = r1[j + 1];
-        double c0 = r2[j], c1 = r2[j + 1];
+    for (j = j0; j + 3 <= j1; j += 4) {
+        double a0 = r0[j], a1 = r0[j + 1], a2 = r0[j + 2], a3 = r0[j + 3];
+        double b0 = r1[j], b1 = r1[j + 1], b2 = r1[j + 2], b3 = r1[j + 3];
+        double c0 = r2[j], c1 = r2[j + 1], c2 = r2[j + 2], c3 = r2[j + 3];
         double s0 = a0 + v2 * b0 + v3 * c0, s1 = a1 + v2 * b1 + v3 * c1;
-        r0[j] = a0 - s0 * t1; r0[j + 1] = a1 - s1 * t1;
-        r1[j] = b0 - s0 * t2; r1[j + 1] = b1 - s1 * t2;
-        r2[j] = c0 - s0 * t3; r2[j + 1] = c1 - s1 * t3;
+        double s2 = a2 + v2 * b2 + v3 * c2, s3 = a3 + v2 * b3 + v3 * c3;
+        r0[j] = a0 - s0 * t1; r0[j + 1] = a1 - s1 * t1; r0[j + 2] = a2 - s2 * t1; r0[j + 3] = a3 - s3 * t1;
+        r1[j] = b0 - s0 * t2; r1[j + 1] = b1 - s1 * t2; r1[j + 2] = b2 - s2 * t2; r1[j + 3] = b3 - s3 * t2;
+        r2[j] = c0 - s0 * t3; r2[j + 1] = c1 - s1 * t3; r2[j + 2] = c2 - s2 * t3; r2[j + 3] = c3 - s3 * t3;
     }
-    if (j == j1) {
+    for (; j <= j1; j++) {
         double sum = r0[j] + v2 * r1[j] + v3 * r2[j];
         r0[j] -= sum * t1;
         r1[j] -= sum * t2;
@@ -6173,15 +6344,57 @@ static void aeroel__refl3_rows(double *r0, double *r1, double *r2, int j0, int j
     }
 }
 
-static void aeroel__refl2_rows(double *r0, double *r1, int j0, int j1, double v2, double t1,
-                               double t2)
+static void aeroel__refl3_rows(double *r0, double *r1, double *r2, int j0, int j1, double v2,
+                               double v3, double t1, double t2, double t3)
+{
+    aeroel__refl3_body(r0, r1, r2, j0, j1, v2, v3, t1, t2, t3);
+}
+
+#if AEROEL__AVX2
+__attribute__((target("avx2"))) static void aeroel__refl3_rows_avx2(double *r0, double *r1, double *r2, int j0,
+                                                                   int j1, double v2, double v3, double t1,
+                                                                   double t2, double t3)
+{
+    aeroel__refl3_body(r0, r1, r2, j0, j1, v2, v3, t1, t2, t3);
+}
+#endif
+
+/* aeroel__refl3_rows by the copy kern chooses (as aeroel__gemm_k) */
+static void aeroel__refl3_rows_k(int kern, double *r0, double *r1, double *r2, int j0, int j1, double v2,
+                                 double v3, double t1, double t2, double t3)
+{
+#if AEROEL__AVX2
+    if (kern) {
+        aeroel__refl3_rows_avx2(r0, r1, r2, j0, j1, v2, v3, t1, t2, t3);
+        return;
+    }
+#endif
+    (void)kern;
+    aeroel__refl3_body(r0, r1, r2, j0, j1, v2, v3, t1, t2, t3);
+}
+
+AEROEL__TILE_BODY void aeroel__refl2_body(double *r0, double *r1, int j0, int j1, double v2, double t1,
+                                          double t2)
 {
     int j;
-    for (j = j0; j <= j1; j++) {
+    for (j = j0; j + 3 <= j1; j += 4) {
+        double a0 = r0[j], a1 = r0[j + 1], a2 = r0[j + 2], a3 = r0[j + 3];
+        double b0 = r1[j], b1 = r1[j + 1], b2 = r1[j + 2], b3 = r1[j + 3];
+        double s0 = a0 + v2 * b0, s1 = a1 + v2 * b1, s2 = a2 + v2 * b2, s3 = a3 + v2 * b3;
+        r0[j] = a0 - s0 * t1; r0[j + 1] = a1 - s1 * t1; r0[j + 2] = a2 - s2 * t1; r0[j + 3] = a3 - s3 * t1;
+        r1[j] = b0 - s0 * t2; r1[j + 1] = b1 - s1 * t2; r1[j + 2] = b2 - s2 * t2; r1[j + 3] = b3 - s3 * t2;
+    }
+    for (; j <= j1; j++) {
         double sum = r0[j] + v2 * r1[j];
         r0[j] -= sum * t1;
         r1[j] -= sum * t2;
     }
+}
+
+static void aeroel__refl2_rows(double *r0, double *r1, int j0, int j1, double v2, double t1,
+                               double t2)
+{
+    aeroel__refl2_body(r0, r1, j0, j1, v2, t1, t2);
 }
 
 /* rows r0, r1 over columns j0..j1 by the rotation [cs sn; -sn cs] */
@@ -6890,28 +7103,39 @@ static size_t aeroel__qr_sweep_ws(int nsh)
  * r0..r2, then r1..r3; f, g as the records below), over columns j0..j1:
  * each entry gets the same operations in the same order as by two calls
  * of aeroel__refl3_rows, with a third fewer loads and stores. */
-static void aeroel__refl3x2_rows(double *r0, double *r1, double *r2, double *r3, int j0, int j1,
-                                 const double *f, const double *g)
+AEROEL__TILE_BODY void aeroel__refl3x2_body(double *r0, double *r1, double *r2, double *r3, int j0, int j1,
+                                            const double *f, const double *g)
 {
     const double v2 = f[1], v3 = f[2], t1 = f[3], t2 = f[3] * f[1], t3 = f[3] * f[2];
     const double w2 = g[1], w3 = g[2], u1 = g[3], u2 = g[3] * g[1], u3 = g[3] * g[2];
     int j;
-    for (j = j0; j < j1; j += 2) {
-        double a0 = r0[j], a1 = r0[j + 1], b0 = r1[j], b1 = r1[j + 1];
-        double c0 = r2[j], c1 = r2[j + 1], d0 = r3[j], d1 = r3[j + 1];
-        double s0 = a0 + v2 * b0 + v3 * c0, s1 = a1 + v2 * b1 + v3 * c1, q0, q1;
-        a0 -= s0 * t1; a1 -= s1 * t1;
-        b0 -= s0 * t2; b1 -= s1 * t2;
-        c0 -= s0 * t3; c1 -= s1 * t3;
+    for (j = j0; j + 3 <= j1; j += 4) {
+        double a0 = r0[j], a1 = r0[j + 1], a2 = r0[j + 2], a3 = r0[j + 3];
+        double b0 = r1[j], b1 = r1[j + 1], b2 = r1[j + 2], b3 = r1[j + 3];
+        double c0 = r2[j], c1 = r2[j + 1], c2 = r2[j + 2], c3 = r2[j + 3];
+        double d0 = r3[j], d1 = r3[j + 1], d2 = r3[j + 2], d3 = r3[j + 3];
+        double s0 = a0 + v2 * b0 + v3 * c0, s1 = a1 + v2 * b1 + v3 * c1;
+        double s2 = a2 + v2 * b2 + v3 * c2, s3 = a3 + v2 * b3 + v3 * c3, q0, q1, q2, q3;
+        a0 -= s0 * t1; a1 -= s1 * t1; a2 -= s2 * t1; a3 -= s3 * t1;
+        b0 -= s0 * t2; b1 -= s1 * t2; b2 -= s2 * t2; b3 -= s3 * t2;
+        c0 -= s0 * t3; c1 -= s1 * t3; c2 -= s2 * t3; c3 -= s3 * t3;
         q0 = b0 + w2 * c0 + w3 * d0; q1 = b1 + w2 * c1 + w3 * d1;
-        r0[j] = a0; r0[j + 1] = a1;
-        r1[j] = b0 - q0 * u1; r1[j + 1] = b1 - q1 * u1;
-        r2[j] = c0 - q0 * u2; r2[j + 1] = c1 - q1 * u2;
-        r3[j] = d0 - q0 * u3; r3[j + 1] = d1 - q1 * u3;
+        q2 = b2 + w2 * c2 + w3 * d2; q3 = b3 + w2 * c3 + w3 * d3;
+        r0[j] = a0; r0[j + 1] = a1; r0[j + 2] = a2; r0[j + 3] = a3;
+        r1[j] = b0 - q0 * u1; r1[j + 1] = b1 - q1 * u1; r1[j + 2] = b2 - q2 * u1; r1[j + 3] = b3 - q3 * u1;
+        r2[j] = c0 - q0 * u2; r2[j + 1] = c1 - q1 * u2; r2[j + 2] = c2 - q2 * u2; r2[j + 3] = c3 - q3 * u2;
+        r3[j] = d0 - q0 * u3; r3[j + 1] = d1 - q1 * u3; r3[j + 2] = d2 - q2 * u3; r3[j + 3] = d3 - q3 * u3;
     }
-    if (j == j1) {
-        aeroel__refl3_rows(r0, r1, r2, j, j, v2, v3, t1, t2, t3);
-        aeroel__refl3_rows(r1, r2, r3, j, j, w2, w3, u1, u2, u3);
+    for (; j <= j1; j++) {
+        double a = r0[j], b = r1[j], c = r2[j], d = r3[j], sum = a + v2 * b + v3 * c;
+        a -= sum * t1;
+        b -= sum * t2;
+        c -= sum * t3;
+        sum = b + w2 * c + w3 * d;
+        r0[j] = a;
+        r1[j] = b - sum * u1;
+        r2[j] = c - sum * u2;
+        r3[j] = d - sum * u3;
     }
 }
 
@@ -6919,7 +7143,8 @@ static void aeroel__refl3x2_rows(double *r0, double *r1, double *r2, double *r3,
  * 2-row one), tau, bulge; applied in order to columns c0..c1 of the rows
  * of a (lda), row f[0] - roff for a reflector of first row f[0]; two
  * successive 3-row ones of a bulge (rows r, r + 1) at once */
-static void aeroel__refl_seq_left(int nq, const double *rf, double *a, int lda, int roff, int c0, int c1)
+AEROEL__TILE_BODY void aeroel__refl_seq_body(int nq, const double *rf, double *a, int lda, int roff, int c0,
+                                             int c1)
 {
     int q;
     for (q = 0; q < nq; q++) {
@@ -6927,14 +7152,39 @@ static void aeroel__refl_seq_left(int nq, const double *rf, double *a, int lda, 
         int r = (int)f[0] - roff;
         double *r0 = a + (size_t)r * (size_t)lda, *r1 = r0 + lda;
         if (f[2] != 0.0 && q + 1 < nq && f[AEROEL__RF] == f[0] + 1.0 && f[AEROEL__RF + 2] != 0.0) {
-            aeroel__refl3x2_rows(r0, r1, r1 + lda, r1 + 2 * (size_t)lda, c0, c1, f, f + AEROEL__RF);
+            aeroel__refl3x2_body(r0, r1, r1 + lda, r1 + 2 * (size_t)lda, c0, c1, f, f + AEROEL__RF);
             q++;
         } else if (f[2] != 0.0) {
-            aeroel__refl3_rows(r0, r1, r1 + lda, c0, c1, f[1], f[2], f[3], f[3] * f[1], f[3] * f[2]);
+            aeroel__refl3_body(r0, r1, r1 + lda, c0, c1, f[1], f[2], f[3], f[3] * f[1], f[3] * f[2]);
         } else {
-            aeroel__refl2_rows(r0, r1, c0, c1, f[1], f[3], f[3] * f[1]);
+            aeroel__refl2_body(r0, r1, c0, c1, f[1], f[3], f[3] * f[1]);
         }
     }
+}
+
+static void aeroel__refl_seq_port(int nq, const double *rf, double *a, int lda, int roff, int c0, int c1)
+{
+    aeroel__refl_seq_body(nq, rf, a, lda, roff, c0, c1);
+}
+
+#if AEROEL__AVX2
+__attribute__((target("avx2"))) static void aeroel__refl_seq_avx2(int nq, const double *rf, double *a, int lda,
+                                                                 int roff, int c0, int c1)
+{
+    aeroel__refl_seq_body(nq, rf, a, lda, roff, c0, c1);
+}
+#endif
+
+static void aeroel__refl_seq_left(int kern, int nq, const double *rf, double *a, int lda, int roff, int c0, int c1)
+{
+#if AEROEL__AVX2
+    if (kern) {
+        aeroel__refl_seq_avx2(nq, rf, a, lda, roff, c0, c1);
+        return;
+    }
+#endif
+    (void)kern;
+    aeroel__refl_seq_port(nq, rf, a, lda, roff, c0, c1);
 }
 
 static void aeroel__qr_sweep(int n, double *h, int ldh, int ktop, int kbot, int nsh, const double *sr,
@@ -6943,7 +7193,7 @@ static void aeroel__qr_sweep(int n, double *h, int ldh, int ktop, int kbot, int 
     const int nb = nsh / 2, nstep = AEROEL__QRSWEEP_NSTEP(nb), slast = kbot - ktop - 1 + 3 * (nb - 1);
     const int i1 = wantt ? 0 : ktop, i2 = wantt ? n - 1 : kbot;
     double *rb = rf + AEROEL__RF * (size_t)nb * (size_t)nstep, *buf = rb + AEROEL__RF * (size_t)nb * (size_t)nstep;
-    int s0, s, b, j, nq;
+    int s0, s, b, j, nq, kern = aeroel__gemm_avx2();
 #define AEROEL__H(i, j) h[(size_t)(i) * (size_t)ldh + (size_t)(j)]
     for (s0 = 0; s0 <= slast; s0 += nstep) {
         int s1 = s0 + nstep - 1 < slast ? s0 + nstep - 1 : slast;
@@ -6987,7 +7237,7 @@ static void aeroel__qr_sweep(int n, double *h, int ldh, int ktop, int kbot, int 
                 jend = k + 4 < kbot ? k + 4 : kbot;
                 if (nr == 3) {
                     double *r0 = &AEROEL__H(k + 1, 0), *r1p = r0 + ldh;
-                    aeroel__refl3_rows(r0, r1p, r1p + ldh, k + 1, kw1, v2, v3, t1, t2, t3);
+                    aeroel__refl3_rows_k(kern, r0, r1p, r1p + ldh, k + 1, kw1, v2, v3, t1, t2, t3);
                     for (j = kw0; j <= jend; j++) {
                         double *p = &AEROEL__H(j, k + 1), sum = p[0] + v2 * p[1] + v3 * p[2];
                         p[0] -= sum * t1;
@@ -7040,7 +7290,7 @@ static void aeroel__qr_sweep(int n, double *h, int ldh, int ktop, int kbot, int 
                 const double *p = &AEROEL__H(j + r, kw0);
                 for (c = 0; c < wc; c++) buf[(size_t)c * (size_t)nr + (size_t)r] = p[c];
             }
-            aeroel__refl_seq_left(nq, rb, buf, nr, kw0, 0, nr - 1);
+            aeroel__refl_seq_left(kern, nq, rb, buf, nr, kw0, 0, nr - 1);
             for (r = 0; r < nr; r++) {
                 double *p = &AEROEL__H(j + r, kw0);
                 for (c = 0; c < wc; c++) p[c] = buf[(size_t)c * (size_t)nr + (size_t)r];
@@ -7049,10 +7299,10 @@ static void aeroel__qr_sweep(int n, double *h, int ldh, int ktop, int kbot, int 
         /* columns kw1+1..i2 of H and zlo..zhi of Z^T from the left, in
          * blocks */
         for (j = kw1 + 1; j <= i2; j += AEROEL__QRSWEEP_NC)
-            aeroel__refl_seq_left(nq, rb, h, ldh, 0, j, j + AEROEL__QRSWEEP_NC - 1 < i2 ? j + AEROEL__QRSWEEP_NC - 1 : i2);
+            aeroel__refl_seq_left(kern, nq, rb, h, ldh, 0, j, j + AEROEL__QRSWEEP_NC - 1 < i2 ? j + AEROEL__QRSWEEP_NC - 1 : i2);
         if (z)
             for (j = zlo; j <= zhi; j += AEROEL__QRSWEEP_NC)
-                aeroel__refl_seq_left(nq, rb, z, ldz, 0, j, j + AEROEL__QRSWEEP_NC - 1 < zhi ? j + AEROEL__QRSWEEP_NC - 1 : zhi);
+                aeroel__refl_seq_left(kern, nq, rb, z, ldz, 0, j, j + AEROEL__QRSWEEP_NC - 1 < zhi ? j + AEROEL__QRSWEEP_NC - 1 : zhi);
     }
 #undef AEROEL__H
 }
