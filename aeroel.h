@@ -5342,13 +5342,41 @@ AEROEL_DEF int aeroel_symeig(int n, double *a, int lda, double *w, double *v, in
 /* -------------------------------------------------------------------------- */
 /*  small kernels                                                              */
 /* -------------------------------------------------------------------------- */
+/* On x86-64 under GCC (5 and later) or Clang the tile is compiled twice:
+ * as it stands, and for AVX2 by a target attribute (the same C, four
+ * lanes to a vector instead of SSE2's two); aeroel__gemm takes the AVX2
+ * copy where the CPU and the OS support it (__builtin_cpu_supports, asked
+ * on each call: no state is kept). FMA is not enabled for the copy, so
+ * it performs the same IEEE operations in the same order and gives the
+ * same bits (tests/test_eig_blocked.c compares them). Elsewhere, or with
+ * AEROEL_NO_AVX2 defined, only the portable tile exists. */
+#if !defined(AEROEL_NO_AVX2) && defined(__x86_64__) && (defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 5))
+#define AEROEL__AVX2 1
+#define AEROEL__TILE_BODY static __inline__ __attribute__((always_inline))
+#else
+#define AEROEL__AVX2 0
+#define AEROEL__TILE_BODY static
+#endif
+/* The row kernels of the QR sweeps come in two forms performing the same
+ * operations on each entry in the same order (so the same bits): unrolled
+ * by four columns with all loads before the stores, which gcc -O2 pairs
+ * into vectors (its loop vectoriser does not version loops for aliasing
+ * at -O2), and a plain loop over the columns, which clang's loop
+ * vectoriser handles best (the unrolled form ran 1.5-2.6x slower there,
+ * the plain one 2-4x slower under gcc). AEROEL__UNROLLED picks the form. */
+#if defined(__GNUC__) && !defined(__clang__)
+#define AEROEL__UNROLLED 1
+#else
+#define AEROEL__UNROLLED 0
+#endif
+
 /* The kernels below are unrolled by 4 with all loads of an unrolled body
  * before its stores: compilers can then pair them into SIMD instructions
  * (superword-level parallelism) even at -O2 and without restrict, since no
  * load has to be moved across a store. */
 
 /* y += alpha x over m contiguous entries */
-static void aeroel__axpy(int m, double alpha, const double *x, double *y)
+AEROEL__TILE_BODY void aeroel__axpy_body(int m, double alpha, const double *x, double *y)
 {
     int i;
     for (i = 0; i + 3 < m; i += 4) {
@@ -5362,10 +5390,15 @@ static void aeroel__axpy(int m, double alpha, const double *x, double *y)
     for (; i < m; i++) y[i] += alpha * x[i];
 }
 
+static void aeroel__axpy(int m, double alpha, const double *x, double *y)
+{
+    aeroel__axpy_body(m, alpha, x, y);
+}
+
 /* y += a0 x0 + a1 x1 (two rows into one accumulator: halves the traffic
  * on y) */
-static void aeroel__axpy2(int m, double a0, const double *x0, double a1,
-                          const double *x1, double *y)
+AEROEL__TILE_BODY void aeroel__axpy2_body(int m, double a0, const double *x0, double a1,
+                                          const double *x1, double *y)
 {
     int i;
     for (i = 0; i + 3 < m; i += 4) {
@@ -5382,8 +5415,8 @@ static void aeroel__axpy2(int m, double a0, const double *x0, double a1,
 
 /* y0 += a0 x, y1 += a1 x (one vector into two rows: halves the traffic on
  * x) */
-static void aeroel__axpy_2(int m, double a0, double a1, const double *x,
-                           double *y0, double *y1)
+AEROEL__TILE_BODY void aeroel__axpy_2_body(int m, double a0, double a1, const double *x,
+                                           double *y0, double *y1)
 {
     int i;
     for (i = 0; i + 3 < m; i += 4) {
@@ -5451,17 +5484,6 @@ static void aeroel__dot2v(int m, const double *x0, const double *x1, const doubl
     if (m % 2) { acc[0] += x0[m - 1] * y[m - 1]; acc[2] += x1[m - 1] * y[m - 1]; }
 }
 
-/* (x0 . y, x1 . y), from aeroel__dot2v's partial sums (the same sums in
- * the same order) */
-static void aeroel__dot2(int m, const double *x0, const double *x1,
-                         const double *y, double *d0, double *d1)
-{
-    double acc[4];
-    aeroel__dot2v(m, x0, x1, y, acc);
-    *d0 = acc[0] + acc[1];
-    *d1 = acc[2] + acc[3];
-}
-
 /* C += alpha A B (m x n, row-major, leading dimension ldc) with A(i, p) =
  * a[i ars + p acs] and B(p, j) = b[p brs + j bcs]: any of A, A^T, B, B^T.
  * The usual blocking for cache (K. Goto, R. van de Geijn, ACM TOMS 34,
@@ -5469,8 +5491,9 @@ static void aeroel__dot2(int m, const double *x0, const double *x1,
  * AEROEL__GK) are packed in 4-wide strips (zero-padded at the edges; A's
  * entries twice each), and a 4 x 4 tile of C is accumulated in registers
  * over a K block; the tile's rows of four lanes vectorise at -O2 (21 GF/s
- * at n = 800 here with SSE2, more with the AVX2 copy below;
- * single-threaded OpenBLAS, AVX-512: 53). Every entry of
+ * at n = 800 here with SSE2; under gcc the AVX2 path takes 4 x 8 tiles,
+ * 48-52 GF/s in the tile against 28-29 for the 4 x 4 AVX2 copy, K = 16
+ * and 128; single-threaded OpenBLAS, AVX-512: 53). Every entry of
  * C sums its K block in order p = 0, 1, ..., whatever its position, so a
  * row gets the same result whichever rows and columns are computed with
  * it. pack:
@@ -5479,22 +5502,6 @@ static void aeroel__dot2(int m, const double *x0, const double *x1,
 #define AEROEL__GN 256
 #define AEROEL__GM 64
 #define AEROEL__GEMM_WS (AEROEL__GK * AEROEL__GN + 2 * AEROEL__GM * AEROEL__GK)
-
-/* On x86-64 under GCC (5 and later) or Clang the tile is compiled twice:
- * as it stands, and for AVX2 by a target attribute (the same C, four
- * lanes to a vector instead of SSE2's two); aeroel__gemm takes the AVX2
- * copy where the CPU and the OS support it (__builtin_cpu_supports, asked
- * on each call: no state is kept). FMA is not enabled for the copy, so
- * it performs the same IEEE operations in the same order and gives the
- * same bits (tests/test_eig_blocked.c compares them). Elsewhere, or with
- * AEROEL_NO_AVX2 defined, only the portable tile exists. */
-#if !defined(AEROEL_NO_AVX2) && defined(__x86_64__) && (defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 5))
-#define AEROEL__AVX2 1
-#define AEROEL__TILE_BODY static __inline__ __attribute__((always_inline))
-#else
-#define AEROEL__AVX2 0
-#define AEROEL__TILE_BODY static
-#endif
 
 AEROEL__TILE_BODY void aeroel__gemm_tile_body(int kb, const double *ap, const double *bp, double *c, int ldc,
                                               int mr, int nr, double alpha)
@@ -5560,7 +5567,9 @@ __attribute__((target("avx2"))) static void aeroel__gemm_tile_avx2(int kb, const
  * c + alpha sum), so the same bits; written in natural order for the AVX2
  * copy (one broadcast and two 4-lane products a row and step, eight
  * independent sums: the 4 x 4 tile's four chains of additions were latency
- * bound, and its SSE2 operand order cost permutations in 4 lanes) */
+ * bound, and its SSE2 operand order cost permutations in 4 lanes). Used
+ * under gcc only (AEROEL__UNROLLED): clang 14 spills its eight
+ * accumulators (15 GF/s, against 33-40 for its 4 x 4 tile). */
 __attribute__((target("avx2"))) static void aeroel__gemm_tile48_avx2(int kb, const double *ap, const double *bp0,
                                                                     const double *bp1, double *c, int ldc,
                                                                     double alpha)
@@ -5624,7 +5633,13 @@ static void aeroel__gemm_k(int kern, int m, int n, int k, double alpha, const do
                 for (p = 0; p < kb; p++) {
                     double *d = bp + (size_t)j * (size_t)kb + (size_t)(4 * p);
                     const double *src = b + (size_t)(pk + p) * (size_t)brs + (size_t)(jn + j) * (size_t)bcs;
-                    for (q = 0; q < 4; q++) d[q] = j + q < nb ? src[(size_t)q * (size_t)bcs] : 0.0;
+                    if (j + 4 <= nb) {   /* a whole strip: no tests */
+                        const size_t cs = (size_t)bcs;
+                        double e0 = src[0], e1 = src[cs], e2 = src[2 * cs], e3 = src[3 * cs];
+                        d[0] = e0; d[1] = e1; d[2] = e2; d[3] = e3;
+                    } else {
+                        for (q = 0; q < 4; q++) d[q] = j + q < nb ? src[(size_t)q * (size_t)bcs] : 0.0;
+                    }
                 }
             for (im = 0; im < m; im += AEROEL__GM) {
                 int mb = m - im < AEROEL__GM ? m - im : AEROEL__GM;
@@ -5632,7 +5647,13 @@ static void aeroel__gemm_k(int kern, int m, int n, int k, double alpha, const do
                     for (p = 0; p < kb; p++) {
                         double *d = ap + 2 * (size_t)i * (size_t)kb + (size_t)(8 * p);
                         const double *src = a + (size_t)(im + i) * (size_t)ars + (size_t)(pk + p) * (size_t)acs;
-                        for (q = 0; q < 4; q++) d[2 * (size_t)q] = d[2 * (size_t)q + 1] = i + q < mb ? src[(size_t)q * (size_t)ars] : 0.0;
+                        if (i + 4 <= mb) {
+                            const size_t rs = (size_t)ars;
+                            double e0 = src[0], e1 = src[rs], e2 = src[2 * rs], e3 = src[3 * rs];
+                            d[0] = e0; d[1] = e0; d[2] = e1; d[3] = e1; d[4] = e2; d[5] = e2; d[6] = e3; d[7] = e3;
+                        } else {
+                            for (q = 0; q < 4; q++) d[2 * (size_t)q] = d[2 * (size_t)q + 1] = i + q < mb ? src[(size_t)q * (size_t)ars] : 0.0;
+                        }
                     }
                 /* two calls (the whole tiles, the edges): gcc -O2 then keeps
                  * the kernel out of line, where it vectorises as intended
@@ -5644,7 +5665,7 @@ static void aeroel__gemm_k(int kern, int m, int n, int k, double alpha, const do
                         int tm = mb - i < 4 ? mb - i : 4, tn = nb - j < 4 ? nb - j : 4;
 #if AEROEL__AVX2
                         if (kern) {
-                            if (tm == 4 && j + 8 <= nb) {
+                            if (AEROEL__UNROLLED && tm == 4 && j + 8 <= nb) {
                                 aeroel__gemm_tile48_avx2(kb, pa, pb, pb + 4 * (size_t)kb, pc, ldc, alpha);
                                 j += 4;
                                 continue;
@@ -5955,11 +5976,14 @@ static void aeroel__balance(int n, double *a, int lda, int *plo, int *phi,
  * the Schur form) and the vectors v of P_k are kept below the subdiagonal
  * of column k with tau[k]; otherwise only the block is updated and the part
  * below the subdiagonal is set to zero. Columns kstart..hi-2 (those before
- * kstart already reduced). work: 2 n doubles. */
-static void aeroel__hessenberg_unblocked(int n, double *a, int lda, int lo, int hi, int kstart,
-                                         int full, double *tau, double *work)
+ * kstart already reduced). work: AEROEL__HESS_WS0(n) doubles. Compiled
+ * twice like the gemm tile (aeroel__hessenberg_unblocked picks the copy):
+ * the same operations in the same order, the same bits. */
+#define AEROEL__HESS_WS0(n) (2 * (size_t)(n) + 16)
+AEROEL__TILE_BODY void aeroel__hess_unb_body(int n, double *a, int lda, int lo, int hi, int kstart,
+                                             int full, double *tau, double *work)
 {
-    double *v = work, *w = work + n;
+    double *v = work, *w = work + n, *acc = work + 2 * (size_t)n;
     int k, i, r, r0 = full ? 0 : lo, c1 = full ? n : hi + 1;
     for (k = kstart; k < hi - 1; k++) {
         int m = hi - k, nc = c1 - (k + 1);   /* rows k+1..hi */
@@ -5974,31 +5998,60 @@ static void aeroel__hessenberg_unblocked(int n, double *a, int lda, int lo, int 
             if (!full) *p = 0.0;
         }
         if (t == 0.0) continue;
-        /* from the right: A(r0:hi, k+1:hi) -= t (A v) v^T, two rows at a
-         * time */
-        for (r = r0; r + 1 <= hi; r += 2) {
-            double *row0 = a + (size_t)r * (size_t)lda + k + 1, *row1 = row0 + lda, d0, d1;
-            aeroel__dot2(m, row0, row1, v, &d0, &d1);
-            aeroel__axpy_2(m, -t * d0, -t * d1, v, row0, row1);
-        }
-        if (r <= hi) {
-            double *row = a + (size_t)r * (size_t)lda + k + 1;
-            aeroel__axpy(m, -t * aeroel__dot(m, row, v), v, row);
-        }
+        /* from the right: A(r0:hi, k+1:hi) -= t (A v) v^T, A v into w (the
+         * sums of aeroel__dot, four rows at a time) */
+        aeroel__gemv_body(hi - r0 + 1, m, a + (size_t)r0 * (size_t)lda + k + 1, lda, v, w, 1, acc);
+        for (r = r0; r <= hi; r++)
+            aeroel__axpy_body(m, -t * w[r - r0], v, a + (size_t)r * (size_t)lda + k + 1);
         /* from the left: A(k+1:hi, k+1:c1) -= t v (v^T A), w = v^T A is
          * gathered by row axpys */
         for (i = 0; i < nc; i++) w[i] = 0.0;
         for (i = 0; i + 1 < m; i += 2) {
             const double *p = a + (size_t)(k + 1 + i) * (size_t)lda + k + 1;
-            aeroel__axpy2(nc, v[i], p, v[i + 1], p + lda, w);
+            aeroel__axpy2_body(nc, v[i], p, v[i + 1], p + lda, w);
         }
-        if (i < m) aeroel__axpy(nc, v[i], a + (size_t)(k + 1 + i) * (size_t)lda + k + 1, w);
+        if (i < m) aeroel__axpy_body(nc, v[i], a + (size_t)(k + 1 + i) * (size_t)lda + k + 1, w);
         for (i = 0; i + 1 < m; i += 2) {
             double *p = a + (size_t)(k + 1 + i) * (size_t)lda + k + 1;
-            aeroel__axpy_2(nc, -t * v[i], -t * v[i + 1], w, p, p + lda);
+            aeroel__axpy_2_body(nc, -t * v[i], -t * v[i + 1], w, p, p + lda);
         }
-        if (i < m) aeroel__axpy(nc, -t * v[i], w, a + (size_t)(k + 1 + i) * (size_t)lda + k + 1);
+        if (i < m) aeroel__axpy_body(nc, -t * v[i], w, a + (size_t)(k + 1 + i) * (size_t)lda + k + 1);
     }
+}
+
+static void aeroel__hess_unb_port(int n, double *a, int lda, int lo, int hi, int kstart, int full, double *tau,
+                                  double *work)
+{
+    aeroel__hess_unb_body(n, a, lda, lo, hi, kstart, full, tau, work);
+}
+
+#if AEROEL__AVX2
+__attribute__((target("avx2"))) static void aeroel__hess_unb_avx2(int n, double *a, int lda, int lo, int hi,
+                                                                 int kstart, int full, double *tau,
+                                                                 double *work)
+{
+    aeroel__hess_unb_body(n, a, lda, lo, hi, kstart, full, tau, work);
+}
+#endif
+
+/* the copy kern chooses (as aeroel__gemm_k) */
+static void aeroel__hessenberg_unblocked_k(int kern, int n, double *a, int lda, int lo, int hi, int kstart,
+                                           int full, double *tau, double *work)
+{
+#if AEROEL__AVX2
+    if (kern) {
+        aeroel__hess_unb_avx2(n, a, lda, lo, hi, kstart, full, tau, work);
+        return;
+    }
+#endif
+    (void)kern;
+    aeroel__hess_unb_port(n, a, lda, lo, hi, kstart, full, tau, work);
+}
+
+static void aeroel__hessenberg_unblocked(int n, double *a, int lda, int lo, int hi, int kstart,
+                                         int full, double *tau, double *work)
+{
+    aeroel__hessenberg_unblocked_k(aeroel__gemm_avx2(), n, a, lda, lo, hi, kstart, full, tau, work);
 }
 
 /* The panel's short sums (kk <= AEROEL__HESS_NB terms) s_r = sum_{i < kk}
@@ -6044,11 +6097,16 @@ static void aeroel__panel_dots(int nr, int kk, const double *y, int ldy, const d
  * rest of the matrix is updated by matrix products, from the right
  * A <- A - Y V^T and from the left A <- (I - V T^T V^T) A. Only the product
  * A v of each column (the trailing matrix read once per column) remains a
- * matrix-vector operation. Panels while more than AEROEL__HESS_NX columns
- * remain, the rest unblocked; same arguments and result as the unblocked
- * reduction (to rounding), work: aeroel__hess_ws(n) doubles. */
+ * matrix-vector operation (aeroel__gemv). Blocked when more than
+ * AEROEL__HESS_NX columns are to be reduced (the drivers' crossover, which
+ * also sizes their workspace), then panels while more than
+ * AEROEL__HESS_NXT remain, the rest unblocked (with the AVX2 kernels the
+ * panels pay down to ~32 columns: 1.85 against 1.98 ms at n = 234 with 96);
+ * same arguments and result as the unblocked reduction (to rounding),
+ * work: aeroel__hess_ws(n) doubles. */
 #define AEROEL__HESS_NB 16
 #define AEROEL__HESS_NX 96
+#define AEROEL__HESS_NXT 32
 static size_t aeroel__hess_ws(int n)
 {
     return 2 * (size_t)n + 3 * (size_t)AEROEL__HESS_NB * (size_t)n + (size_t)AEROEL__HESS_NB * AEROEL__HESS_NB +
@@ -6063,7 +6121,7 @@ static void aeroel__hessenberg(int n, double *a, int lda, int lo, int hi,
     double *T = W + (size_t)nb * (size_t)n, *bc = T + (size_t)(nb * nb), *pack = bc + n;
     int k = lo, r0 = full ? 0 : lo, c1 = full ? n : hi + 1, i, j, l, r, kern = aeroel__gemm_avx2();
 #define AEROEL__A(i, j) a[(size_t)(i) * (size_t)lda + (size_t)(j)]
-    for (; hi - k - 1 > AEROEL__HESS_NX; k += nb) {
+    for (; hi - k - 1 > (k == lo ? AEROEL__HESS_NX : AEROEL__HESS_NXT); k += nb) {
         int ib = nb < hi - 1 - k ? nb : hi - 1 - k, m = hi - k, nc;
         for (j = 0; j < ib; j++) {
             int c = k + j;
@@ -6325,8 +6383,9 @@ static void aeroel__std2x2(double *pa, double *pb, double *pc, double *pd,
 AEROEL__TILE_BODY void aeroel__refl3_body(double *r0, double *r1, double *r2, int j0, int j1, double v2,
                                           double v3, double t1, double t2, double t3)
 {
-    int j;
-    for (j = j0; j + 3 <= j1; j += 4) {
+    int j = j0;
+#if AEROEL__UNROLLED
+    for (; j + 3 <= j1; j += 4) {
         double a0 = r0[j], a1 = r0[j + 1], a2 = r0[j + 2], a3 = r0[j + 3];
         double b0 = r1[j], b1 = r1[j + 1], b2 = r1[j + 2], b3 = r1[j + 3];
         double c0 = r2[j], c1 = r2[j + 1], c2 = r2[j + 2], c3 = r2[j + 3];
@@ -6336,18 +6395,13 @@ AEROEL__TILE_BODY void aeroel__refl3_body(double *r0, double *r1, double *r2, in
         r1[j] = b0 - s0 * t2; r1[j + 1] = b1 - s1 * t2; r1[j + 2] = b2 - s2 * t2; r1[j + 3] = b3 - s3 * t2;
         r2[j] = c0 - s0 * t3; r2[j + 1] = c1 - s1 * t3; r2[j + 2] = c2 - s2 * t3; r2[j + 3] = c3 - s3 * t3;
     }
+#endif
     for (; j <= j1; j++) {
         double sum = r0[j] + v2 * r1[j] + v3 * r2[j];
         r0[j] -= sum * t1;
         r1[j] -= sum * t2;
         r2[j] -= sum * t3;
     }
-}
-
-static void aeroel__refl3_rows(double *r0, double *r1, double *r2, int j0, int j1, double v2,
-                               double v3, double t1, double t2, double t3)
-{
-    aeroel__refl3_body(r0, r1, r2, j0, j1, v2, v3, t1, t2, t3);
 }
 
 #if AEROEL__AVX2
@@ -6359,7 +6413,7 @@ __attribute__((target("avx2"))) static void aeroel__refl3_rows_avx2(double *r0, 
 }
 #endif
 
-/* aeroel__refl3_rows by the copy kern chooses (as aeroel__gemm_k) */
+/* aeroel__refl3_body by the copy kern chooses (as aeroel__gemm_k) */
 static void aeroel__refl3_rows_k(int kern, double *r0, double *r1, double *r2, int j0, int j1, double v2,
                                  double v3, double t1, double t2, double t3)
 {
@@ -6376,14 +6430,16 @@ static void aeroel__refl3_rows_k(int kern, double *r0, double *r1, double *r2, i
 AEROEL__TILE_BODY void aeroel__refl2_body(double *r0, double *r1, int j0, int j1, double v2, double t1,
                                           double t2)
 {
-    int j;
-    for (j = j0; j + 3 <= j1; j += 4) {
+    int j = j0;
+#if AEROEL__UNROLLED
+    for (; j + 3 <= j1; j += 4) {
         double a0 = r0[j], a1 = r0[j + 1], a2 = r0[j + 2], a3 = r0[j + 3];
         double b0 = r1[j], b1 = r1[j + 1], b2 = r1[j + 2], b3 = r1[j + 3];
         double s0 = a0 + v2 * b0, s1 = a1 + v2 * b1, s2 = a2 + v2 * b2, s3 = a3 + v2 * b3;
         r0[j] = a0 - s0 * t1; r0[j + 1] = a1 - s1 * t1; r0[j + 2] = a2 - s2 * t1; r0[j + 3] = a3 - s3 * t1;
         r1[j] = b0 - s0 * t2; r1[j + 1] = b1 - s1 * t2; r1[j + 2] = b2 - s2 * t2; r1[j + 3] = b3 - s3 * t2;
     }
+#endif
     for (; j <= j1; j++) {
         double sum = r0[j] + v2 * r1[j];
         r0[j] -= sum * t1;
@@ -6424,7 +6480,7 @@ static int aeroel__hqr2(int n, double *h, int ldh, int lo, int hi, int wantt,
     const double ulp = AEROEL__EPS;
     const double smlnum = AEROEL__SAFMIN * ((double)(hi - lo + 1) / ulp);
 #define AEROEL__H(i, j) h[(size_t)(i) * (size_t)ldh + (size_t)(j)]
-    int nh = hi - lo + 1, itmax, itot = 0, kdefl = 0, i, l, k, m, j;
+    int nh = hi - lo + 1, itmax, itot = 0, kdefl = 0, i, l, k, m, j, kern = aeroel__gemm_avx2();
     itmax = 30 * (nh > 10 ? nh : 10);
 
     i = hi;
@@ -6553,7 +6609,7 @@ static int aeroel__hqr2(int n, double *h, int ldh, int lo, int hi, int wantt,
                     double *r0 = &AEROEL__H(k, 0), *r1 = r0 + ldh, *r2 = r1 + ldh;
                     v3 = v[2]; t3 = t1 * v3;
                     /* from the left, rows k..k+2 */
-                    aeroel__refl3_rows(r0, r1, r2, k, i2, v2, v3, t1, t2, t3);
+                    aeroel__refl3_rows_k(kern, r0, r1, r2, k, i2, v2, v3, t1, t2, t3);
                     /* from the right, columns k..k+2 */
                     for (j = i1; j <= jend; j++) {
                         double *p = &AEROEL__H(j, k);
@@ -6564,7 +6620,7 @@ static int aeroel__hqr2(int n, double *h, int ldh, int lo, int hi, int wantt,
                     }
                     if (z) {   /* z holds Z^T: rows k..k+2, as from the left */
                         double *z0 = z + (size_t)k * (size_t)ldz, *z1 = z0 + ldz, *z2 = z1 + ldz;
-                        aeroel__refl3_rows(z0, z1, z2, zlo, zhi, v2, v3, t1, t2, t3);
+                        aeroel__refl3_rows_k(kern, z0, z1, z2, zlo, zhi, v2, v3, t1, t2, t3);
                     }
                 } else {
                     double *r0 = &AEROEL__H(k, 0), *r1 = r0 + ldh;
@@ -7081,11 +7137,14 @@ static int aeroel__aed(int n, double *h, int ldh, int ktop, int kbot, int nw, in
  * then the rest of H and Z^T gets the recorded sequence piece by piece:
  * each row above the window (contiguous, from the right) and blocks of
  * AEROEL__QRSWEEP_NC columns right of the window and of Z^T (from the left),
- * every piece staying in cache for the whole sequence. Without vector
- * instructions wider than SSE2 (the portable C99 build) a matrix product
- * runs no faster per flop than these row operations here, so the
- * accumulation into an orthogonal U with products (LAPACK's dlaqr5) would
- * only add flops. ws: aeroel__qr_sweep_ws(nsh) doubles. */
+ * every piece staying in cache for the whole sequence. The accumulation
+ * into an orthogonal U applied by matrix products (LAPACK's dlaqr5) would
+ * double the flops of these updates (2 w^2 per column for a window of w
+ * ~ 3 nsh/2 + nstep rows, against ~11 per column and reflector: 41
+ * against 20 Mflop at n = 234), while the AVX2 copies of the row kernels
+ * (four columns a step, 0.45 ns a column for a pair of reflectors, 22
+ * flops) run as fast per flop as the AVX2 matrix product (48-52 GF/s):
+ * not taken. ws: aeroel__qr_sweep_ws(nsh) doubles. */
 #define AEROEL__QRSWEEP_NSTEP(nb) (3 * (nb) > 24 ? 3 * (nb) : 24)
 #define AEROEL__QRSWEEP_NC 96
 /* doubles per recorded reflector; the most shifts of a sweep */
@@ -7102,14 +7161,15 @@ static size_t aeroel__qr_sweep_ws(int nsh)
 /* Two 3-row reflectors in succession, the second one row lower (rows
  * r0..r2, then r1..r3; f, g as the records below), over columns j0..j1:
  * each entry gets the same operations in the same order as by two calls
- * of aeroel__refl3_rows, with a third fewer loads and stores. */
+ * of aeroel__refl3_body, with a third fewer loads and stores. */
 AEROEL__TILE_BODY void aeroel__refl3x2_body(double *r0, double *r1, double *r2, double *r3, int j0, int j1,
                                             const double *f, const double *g)
 {
     const double v2 = f[1], v3 = f[2], t1 = f[3], t2 = f[3] * f[1], t3 = f[3] * f[2];
     const double w2 = g[1], w3 = g[2], u1 = g[3], u2 = g[3] * g[1], u3 = g[3] * g[2];
-    int j;
-    for (j = j0; j + 3 <= j1; j += 4) {
+    int j = j0;
+#if AEROEL__UNROLLED
+    for (; j + 3 <= j1; j += 4) {
         double a0 = r0[j], a1 = r0[j + 1], a2 = r0[j + 2], a3 = r0[j + 3];
         double b0 = r1[j], b1 = r1[j + 1], b2 = r1[j + 2], b3 = r1[j + 3];
         double c0 = r2[j], c1 = r2[j + 1], c2 = r2[j + 2], c3 = r2[j + 3];
@@ -7126,6 +7186,7 @@ AEROEL__TILE_BODY void aeroel__refl3x2_body(double *r0, double *r1, double *r2, 
         r2[j] = c0 - q0 * u2; r2[j + 1] = c1 - q1 * u2; r2[j + 2] = c2 - q2 * u2; r2[j + 3] = c3 - q3 * u2;
         r3[j] = d0 - q0 * u3; r3[j + 1] = d1 - q1 * u3; r3[j + 2] = d2 - q2 * u3; r3[j + 3] = d3 - q3 * u3;
     }
+#endif
     for (; j <= j1; j++) {
         double a = r0[j], b = r1[j], c = r2[j], d = r3[j], sum = a + v2 * b + v3 * c;
         a -= sum * t1;
@@ -7770,7 +7831,7 @@ static int aeroel__eigvals_al(const aeroel_allocator *al, int n, double *a, int 
     size_t nw;
     if (!a || !wr || !wi) return AEROEL_ERR_NULL;
     if ((st = aeroel__eig_check(n, a, lda)) != AEROEL_OK) return st;
-    nw = n - 1 > AEROEL__HESS_NX ? aeroel__hess_ws(n) : 2 * (size_t)n;
+    nw = n - 1 > AEROEL__HESS_NX ? aeroel__hess_ws(n) : AEROEL__HESS_WS0(n);
     work = (double *)aeroel__alloc(al, sizeof(double) * (nw + (size_t)n * (size_t)n));
     if (!work) return AEROEL_ERR_NOMEM;
     copy = work + nw;
@@ -7851,7 +7912,7 @@ static void aeroel__transpose(int n, double *a, int lda)
 static size_t aeroel__eig_ws(int n)
 {
     size_t h = aeroel__hess_ws(n), v = 66 * (size_t)n + AEROEL__GEMM_WS;
-    return n - 1 > AEROEL__HESS_NX ? (h > v ? h : v) : 2 * (size_t)n;
+    return n - 1 > AEROEL__HESS_NX ? (h > v ? h : v) : AEROEL__HESS_WS0(n);
 }
 
 /* The eigen-decomposition of h (n x n, overwritten), normalised vectors in

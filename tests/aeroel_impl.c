@@ -79,3 +79,24 @@ int aeroel_test_swap_blocks(int nt, double *t, int ldt, double *w, int ldw, int 
 }
 void aeroel_test_transpose(int n, double *a, int lda) { aeroel__transpose(n, a, lda); }
 size_t aeroel_test_gemm_ws(void) { return AEROEL__GEMM_WS; }
+void aeroel_test_gemv(int kern, int nr, int m, const double *a, int lda, const double *x, double *y, int incy,
+                      double *acc)
+{
+    aeroel__gemv(kern, nr, m, a, lda, x, y, incy, acc);
+}
+void aeroel_test_refl3_rows_k(int kern, double *r0, double *r1, double *r2, int j0, int j1, double v2, double v3,
+                              double t1, double t2, double t3)
+{
+    aeroel__refl3_rows_k(kern, r0, r1, r2, j0, j1, v2, v3, t1, t2, t3);
+}
+void aeroel_test_refl_seq_left(int kern, int nq, const double *rf, double *a, int lda, int roff, int c0, int c1)
+{
+    aeroel__refl_seq_left(kern, nq, rf, a, lda, roff, c0, c1);
+}
+int aeroel_test_rf(void) { return AEROEL__RF; }
+double aeroel_test_house(int m, double *alpha, double *x, int inc) { return aeroel__house(m, alpha, x, inc); }
+void aeroel_test_hessenberg_unblocked_k(int kern, int n, double *a, int lda, int lo, int hi, int kstart, int full,
+                                        double *tau, double *work)
+{
+    aeroel__hessenberg_unblocked_k(kern, n, a, lda, lo, hi, kstart, full, tau, work);
+}

@@ -41,6 +41,15 @@ void aeroel_test_schur_vectors(int n, double *t, int ldt, const double *wr, cons
 int aeroel_test_swap_blocks(int nt, double *t, int ldt, double *w, int ldw, int nw, int j, int n1, int n2);
 void aeroel_test_transpose(int n, double *a, int lda);
 size_t aeroel_test_gemm_ws(void);   /* AEROEL__GEMM_WS, in doubles */
+void aeroel_test_gemv(int kern, int nr, int m, const double *a, int lda, const double *x, double *y, int incy,
+                      double *acc);
+void aeroel_test_refl3_rows_k(int kern, double *r0, double *r1, double *r2, int j0, int j1, double v2, double v3,
+                              double t1, double t2, double t3);
+void aeroel_test_refl_seq_left(int kern, int nq, const double *rf, double *a, int lda, int roff, int c0, int c1);
+int aeroel_test_rf(void);   /* AEROEL__RF, doubles per recorded reflector */
+double aeroel_test_house(int m, double *alpha, double *x, int inc);
+void aeroel_test_hessenberg_unblocked_k(int kern, int n, double *a, int lda, int lo, int hi, int kstart, int full,
+                                        double *tau, double *work);
 #ifdef __cplusplus
 }
 #endif

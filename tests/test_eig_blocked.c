@@ -30,7 +30,13 @@
 #define aeroel__schur_vectors aeroel_test_schur_vectors
 #define aeroel__swap_blocks aeroel_test_swap_blocks
 #define aeroel__transpose aeroel_test_transpose
+#define aeroel__gemv aeroel_test_gemv
+#define aeroel__refl3_rows_k aeroel_test_refl3_rows_k
+#define aeroel__refl_seq_left aeroel_test_refl_seq_left
+#define aeroel__house aeroel_test_house
+#define aeroel__hessenberg_unblocked_k aeroel_test_hessenberg_unblocked_k
 #define AEROEL__GEMM_WS 131072   /* a bound for the workspaces below, checked in main */
+#define AEROEL__RF 5             /* the layout of a recorded reflector, checked in main */
 #else
 #define AEROEL_IMPLEMENTATION
 #endif
@@ -781,6 +787,163 @@ static void test_gemm_kernels(void)
            avx ? (same ? "the same bits" : "DIFFERENT bits") : "not available here");
 }
 
+/* The eigensolver's row kernels, each AVX2 copy (where the CPU has AVX2)
+ * against the portable one bit for bit (the same operations in the same
+ * order, no FMA), and the portable one against plain loops:
+ *  - aeroel__gemv (the Hessenberg panel's A v, four rows at a time) against
+ *    the sums it is specified to form (lanes i mod 4, the tail into lane 0,
+ *    added as (s0 + s2) + (s1 + s3)) bit for bit, and against a plain sum
+ *    within the rounding bound (m + 2) u sum |terms| (u = 1.1e-16; 2.2e-16
+ *    used); 1 to 11 rows (whole groups of four and the rest), m = 1..101;
+ *  - aeroel__refl3_rows_k and aeroel__refl_seq_left (the QR sweep's 3- and
+ *    2-row reflectors, consecutive 3-row ones in pairs) against applying
+ *    each reflector in turn by the formula they are specified by, bit for
+ *    bit (s = (a + v2 b) + v3 c, then a - s t1, b - s t2, c - s t3 with
+ *    t2 = t1 v2, t3 = t1 v3), column ranges of every length mod 4;
+ *  - aeroel__hessenberg_unblocked_k, both copies, full = 0 and 1;
+ *  - aeroel__house on [alpha; x] of magnitude 1e-300 .. 1e300 (both sides
+ *    of its unscaled range 1e-140 .. 1e140), m = 1..9: H = I - tau w w^T,
+ *    w = [1; v], is orthogonal and maps [alpha; x] to [beta; 0]: the
+ *    reflector's and this test's sums (m + 1 terms) each round by ~ m u,
+ *    so |tau w^T w - 2| <= 2 (m + 4) u, the residual <= (2 m + 8) u
+ *    ||[alpha; x]|| and ||beta| - ||[alpha; x]||| <= (m + 4) u ||[alpha;
+ *    x]|| (at most 2.9e-15 at m = 9); x = 0 gives tau = 0. */
+static void test_row_kernels(void)
+{
+    static double a[64 * 101], b0[64 * 101], b1[64 * 101], br[64 * 101], x[101], y0[128], y1[128];
+    static double acc[16], rf[AEROEL__RF * 40], h0[70 * 70], h1[70 * 70], hs[70 * 70], tau0[70], tau1[70];
+    static double ws[2 * 70 + 16];
+    static const int cr[][2] = { { 0, 100 }, { 1, 98 }, { 3, 3 }, { 5, 7 }, { 2, 96 }, { 4, 99 } };
+    int avx = aeroel__gemm_avx2(), same = 1, exact = 1, bound_ok = 1, refl_ok = 1, house_ok = 1;
+    int i, j, m, q, r, c, nq = 0, e;
+    double worst = 0.0, hworst = 0.0;
+    TEST_GROUP("eig, the row kernels: AVX2 copies against the portable ones, those against plain loops");
+    bseed = 7;
+    for (m = 1; m <= 101; m += 5) {
+        int nr = 1 + m % 11, incy = m % 2 ? 1 : 2;
+        for (i = 0; i < nr * 101; i++) a[i] = brnd();
+        for (i = 0; i < m; i++) x[i] = brnd();
+        aeroel__gemv(0, nr, m, a, 101, x, y0, incy, acc);
+        if (avx) {
+            aeroel__gemv(1, nr, m, a, 101, x, y1, incy, acc);
+            for (r = 0; r < nr; r++)
+                if (memcmp(&y0[r * incy], &y1[r * incy], sizeof(double))) same = 0;
+        }
+        for (r = 0; r < nr; r++) {
+            double l4[4] = { 0.0, 0.0, 0.0, 0.0 }, plain = 0.0, sa = 0.0, err;
+            const double *row = a + r * 101;
+            for (i = 0; i < 4 * (m / 4); i++) l4[i % 4] += row[i] * x[i];
+            for (; i < m; i++) l4[0] += row[i] * x[i];
+            if ((l4[0] + l4[2]) + (l4[1] + l4[3]) != y0[r * incy]) exact = 0;
+            for (i = 0; i < m; i++) { plain += row[i] * x[i]; sa += fabs(row[i] * x[i]); }
+            err = fabs(y0[r * incy] - plain) / ((m + 2) * 2.2e-16 * sa);
+            if (err > worst) worst = err;
+            if (!(err <= 1.0)) bound_ok = 0;
+        }
+    }
+    CHECK(exact, "gemv: the portable copy's sums are not the specified ones");
+    CHECK(bound_ok, "gemv: off a plain sum by %.3g of the rounding bound", worst);
+    /* reflector records: runs of consecutive 3-row ones (pairs), 2-row ones */
+    for (q = 0; q < 40; q++) {
+        double *f = rf + AEROEL__RF * q;
+        f[0] = q % 5 == 4 ? 40 + q % 7 : 2 + (q / 5) * 5 + q % 5;
+        f[1] = brnd();
+        f[2] = q % 5 == 4 ? 0.0 : brnd();
+        f[3] = 1.0 + 0.5 * (brnd() + 1.0);
+        f[4] = 0.0;
+        nq++;
+    }
+    for (c = 0; c < 6; c++) {
+        int j0 = cr[c][0], j1 = cr[c][1], roff = c % 2 ? 2 : 0;
+        for (i = 0; i < 64 * 101; i++) b0[i] = b1[i] = br[i] = brnd();
+        aeroel__refl_seq_left(0, nq, rf, b0, 101, roff, j0, j1);
+        if (avx) {
+            aeroel__refl_seq_left(1, nq, rf, b1, 101, roff, j0, j1);
+            if (memcmp(b0, b1, sizeof(b0))) same = 0;
+        }
+        for (q = 0; q < nq; q++) {
+            const double *f = rf + AEROEL__RF * q;
+            double v2 = f[1], v3 = f[2], t1 = f[3], t2 = t1 * v2, t3 = t1 * v3;
+            double *p0 = br + ((int)f[0] - roff) * 101, *p1 = p0 + 101, *p2 = p1 + 101;
+            for (j = j0; j <= j1; j++) {
+                if (v3 != 0.0) {
+                    double sum = p0[j] + v2 * p1[j] + v3 * p2[j];
+                    p0[j] -= sum * t1; p1[j] -= sum * t2; p2[j] -= sum * t3;
+                } else {
+                    double sum = p0[j] + v2 * p1[j];
+                    p0[j] -= sum * t1; p1[j] -= sum * t2;
+                }
+            }
+        }
+        if (memcmp(b0, br, sizeof(b0))) refl_ok = 0;
+        /* one 3-row reflector alone */
+        for (i = 0; i < 3 * 101; i++) b0[i] = b1[i] = br[i] = brnd();
+        {
+            double v2 = brnd(), v3 = brnd(), t1 = 1.5, t2 = t1 * v2, t3 = t1 * v3;
+            aeroel__refl3_rows_k(0, b0, b0 + 101, b0 + 202, j0, j1, v2, v3, t1, t2, t3);
+            if (avx) {
+                aeroel__refl3_rows_k(1, b1, b1 + 101, b1 + 202, j0, j1, v2, v3, t1, t2, t3);
+                if (memcmp(b0, b1, sizeof(double) * 3 * 101)) same = 0;
+            }
+            for (j = j0; j <= j1; j++) {
+                double sum = br[j] + v2 * br[101 + j] + v3 * br[202 + j];
+                br[j] -= sum * t1; br[101 + j] -= sum * t2; br[202 + j] -= sum * t3;
+            }
+            if (memcmp(b0, br, sizeof(double) * 3 * 101)) refl_ok = 0;
+        }
+    }
+    CHECK(refl_ok, "refl: the portable row kernels differ from the reflectors applied one by one");
+    /* the unblocked Hessenberg reduction, both copies */
+    for (e = 0; e < 4; e++) {
+        int n = 70, lo = e < 2 ? 0 : 3, hi = e < 2 ? 69 : 65, full = e % 2;
+        for (i = 0; i < n * n; i++) hs[i] = brnd();
+        memcpy(h0, hs, sizeof(hs));
+        memcpy(h1, hs, sizeof(hs));
+        aeroel__hessenberg_unblocked_k(0, n, h0, n, lo, hi, lo, full, tau0, ws);
+        if (avx) {
+            aeroel__hessenberg_unblocked_k(1, n, h1, n, lo, hi, lo, full, tau1, ws);
+            if (memcmp(h0, h1, sizeof(h0)) || (full && memcmp(tau0 + lo, tau1 + lo, sizeof(double) * (size_t)(hi - 1 - lo))))
+                same = 0;
+        }
+    }
+    /* house, magnitudes 1e-300 .. 1e300 */
+    for (e = -300; e <= 300; e += 15) {
+        double scale = pow(10.0, (double)e);
+        for (m = 1; m <= 9; m++) {
+            double y[10], v[10], alpha, tau, ymax = 0.0, yn = 0.0, wy, res = 0.0, wn = 1.0;
+            for (i = 0; i <= m; i++) {
+                y[i] = scale * brnd();
+                if (fabs(y[i]) > ymax) ymax = fabs(y[i]);
+            }
+            for (i = 0; i <= m; i++) yn += (y[i] / ymax) * (y[i] / ymax);
+            yn = ymax * sqrt(yn);
+            alpha = y[0];
+            for (i = 1; i <= m; i++) v[i] = y[i];
+            tau = aeroel__house(m, &alpha, v + 1, 1);
+            v[0] = 1.0;
+            for (i = 1; i <= m; i++) wn += v[i] * v[i];
+            if (!(fabs(tau * wn - 2.0) <= 2.0 * (m + 4) * 1.1e-16)) house_ok = 0;
+            for (wy = 0.0, i = 0; i <= m; i++) wy += v[i] * (y[i] / ymax);
+            for (i = 0; i <= m; i++) {
+                double hy = y[i] / ymax - tau * v[i] * wy - (i == 0 ? alpha / ymax : 0.0);
+                res += hy * hy;
+            }
+            res = sqrt(res) * ymax / yn;
+            if (res > hworst) hworst = res;
+            if (!(res <= (2 * m + 8) * 1.1e-16) || !(fabs(fabs(alpha) - yn) <= (m + 4) * 1.1e-16 * yn)) house_ok = 0;
+        }
+    }
+    {
+        double alpha = 3.0, z[3] = { 0.0, 0.0, 0.0 };
+        if (aeroel__house(3, &alpha, z, 1) != 0.0 || alpha != 3.0) house_ok = 0;
+    }
+    CHECK(house_ok, "house: a reflector off by %.3g (orthogonality, residual or |beta|)", hworst);
+    if (avx) CHECK(same, "row kernels: an AVX2 copy's bits differ from the portable one's");
+    printf("   gemv within %.2e of the rounding bound, its sums as specified; reflectors as applied one by one;\n"
+           "   house residual <= %.2e ||x||; AVX2 copies %s\n",
+           worst, hworst, avx ? (same ? "the same bits" : "DIFFERENT bits") : "not available here");
+}
+
 /* aeroel_eig's residual check above the crossover, by the bound from the
  * Schur form (check 0, as aeroel_eig), against checking every pair on A
  * (check 1, the check it replaces) and both (check 2): the same status,
@@ -881,6 +1044,11 @@ int main(void)
         printf("0 passed, 1 failed\n");
         return 1;
     }
+    if (aeroel_test_rf() != AEROEL__RF) {
+        printf("the library's reflector records (%d doubles) differ from this test's (%d)\n", aeroel_test_rf(), AEROEL__RF);
+        printf("0 passed, 1 failed\n");
+        return 1;
+    }
 #endif
     TEST_GROUP("eig, blocked paths: Hessenberg, Q and V = Q X against the unblocked ones");
     bseed = 42;
@@ -962,6 +1130,7 @@ int main(void)
     known("aero", 300, a, NULL, NULL, 0.0);
 
     test_gemm_kernels();
+    test_row_kernels();
     test_resid_all();
     test_schur_bound();
     test_multishift();
