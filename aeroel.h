@@ -5465,7 +5465,7 @@ static double aeroel__dot(int m, const double *x, const double *y)
 }
 
 /* The partial sums of (x0 . y, x1 . y) into acc[0..3] (x0 . y = acc[0] +
- * acc[1], x1 . y = acc[2] + acc[3]; aeroel__dot2 adds them). Ending
+ * acc[1], x1 . y = acc[2] + acc[3]; the caller adds them). Ending
  * in a group of stores to memory the caller owns (not in a local sum) is
  * what makes gcc -O2 pair the lanes into SIMD operations; acc must not be
  * a local array (it would be promoted to scalars). */
