@@ -185,6 +185,13 @@
  *                       pk_static_mach); V-g: step halving on the
  *                       divergence root and in the coalescence tracking
  *                       on T; faster balancing and state matrix
+ *   0.6.1 (2026-12-24)  a divergence crossing refined on the eigenvalue of
+ *                       T(0) nearest zero (same results, fewer
+ *                       formations of T); AVX2 copies of the Hessenberg
+ *                       and QR row kernels (same bits); faster formation
+ *                       of T, complex LU and state matrix (same bits);
+ *                       the natural modes cached in aeroel_aeroelastic
+ *                       (new internal fields modes, modes_key)
  *
  * The licence (MIT) is at the end of this file.
  */
@@ -193,7 +200,7 @@
 
 #define AEROEL_VERSION_MAJOR 0
 #define AEROEL_VERSION_MINOR 6
-#define AEROEL_VERSION_PATCH 0
+#define AEROEL_VERSION_PATCH 1
 
 #ifdef AEROEL_STATIC
 #if defined(__GNUC__) || defined(__clang__)
