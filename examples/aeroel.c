@@ -155,7 +155,8 @@ static void help_command(const char *cmd)
                "  resolved = no when K is in the upper half of the N discrete modes, which\n"
                "  the Galerkin basis does not converge: raise [model] modes.\n"
                "  An instability already present at M0 is reported with a note: it is not\n"
-               "  a boundary (check the input, e.g. moduli in GPa instead of Pa).\n"
+               "  a boundary (from the default M0, check the input, e.g. moduli in GPa\n"
+               "  instead of Pa; from a --from above it, search lower).\n"
                "--shape CSV: the unstable mode along the span (state space), columns\n"
                "  z_m,v0_re,v0_im,phi_re,phi_im,thetax_re,thetax_im (m, rad) at 41\n"
                "  stations, scaled so that the larger of the tip deflection and the\n"
@@ -531,7 +532,9 @@ static int cmd_flutter(const opts *o, const cli_wing *w, cli_model *m)
     if (cli_aero_init(w, m, &ae)) return 1;
     air = cli_air(m->density, m->speed_of_sound);
     s = o->pk ? aeroel_flutter_pk(&ae, &air, &sr, &r) : aeroel_stability(&ae, &air, &sr, &r);
-    if (s == AEROEL_OK && o->pk) {   /* p-k is flutter only: the static root, if first, said */
+    /* p-k is flutter only: the static root, if first, said; and where the
+       state space is unstable from a --from above the default start */
+    if (s == AEROEL_OK && (o->pk || (r.at_start && sr.mach_from > 0.05))) {
         double ud;
         if (aeroel_divergence(&ae, &air, &mdiv, &ud) != AEROEL_OK) mdiv = INFINITY;
     }
@@ -588,8 +591,15 @@ static int cmd_flutter(const opts *o, const cli_wing *w, cli_model *m)
                    "note = the B/T letter is borderline\n", r.share[0] + r.share[2], r.share[1]);
     }
     printf("branch = %d of %d\nresolved = %s\n", r.branch, m->st.ndof, r.resolved ? "yes" : "no");
-    if (r.at_start)
+    if (r.at_start && sr.mach_from > 0.05) {
+        /* a start above the boundary: say where the boundary is, not "the input" */
+        printf("note = unstable at the first Mach number searched (%g): the boundary lies\n"
+               "note = below it; search from lower (--from)\n", sr.mach_from);
+        if (mdiv < sr.mach_from)
+            printf("note = static divergence at M = %.6g, below --from ('aeroel divergence')\n", mdiv);
+    } else if (r.at_start) {
         printf("note = unstable at the first Mach number searched (%g): check the input\n", sr.mach_from);
+    }
     if (!r.resolved)
         printf("note = the unstable mode is natural mode %d of %d, beyond what %d functions\n"
                "note = per field resolve: not a converged result, raise [model] modes\n", r.branch,

@@ -311,6 +311,16 @@ if [ -f "$f" ]; then
     check "stiffness typed in MN m^2: unstable from the start, said in words" \
         grep -q "^note = unstable at the first Mach number searched (0.05): check the input" "$T/o"
 fi
+f="$WINGS/table5.ini"
+if [ -f "$f" ]; then
+    # a --from above the boundary (divergence at M 0.106): where the boundary
+    # is, not "check the input"
+    "$AEROEL" flutter "$f" --from 0.6 >"$T/o" 2>"$T/e"
+    check "table5 --from 0.6: unstable from the start, the boundary below --from" \
+        sh -c 'grep -q "^note = below it; search from lower (--from)" "$1" &&
+               grep -q "^note = static divergence at M = 0.106484, below --from" "$1" &&
+               ! grep -q "check the input" "$1"' sh "$T/o"
+fi
 f="$WINGS/table1_beam.ini"
 if [ -f "$f" ]; then
     "$AEROEL" flutter "$f" >"$T/o" 2>"$T/e"
